@@ -209,3 +209,143 @@ fn a_non_finite_value_stops_the_run_naming_its_source_and_time() {
             .contains("non-finite value appeared in the reference")
     );
 }
+
+fn parse_err<V: serde::de::DeserializeOwned>(json: &str) -> String {
+    match serde_json::from_str::<V>(json) {
+        Ok(_) => panic!("{json} was accepted"),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn deserialised_switching_laws_and_observers_are_validated() {
+    use slidemode::laws::{ConstantRateReachingLaw, ExponentialReachingLaw, Switching};
+    use slidemode::observers::DisturbanceObserver;
+    // Valid files give what the constructors give.
+    let sw: Switching<f64> = serde_json::from_str(r#"{"Tanh": {"lambda": 70}}"#).unwrap();
+    assert_eq!(sw, Switching::tanh(70.0).unwrap());
+    let law: ExponentialReachingLaw<f64> =
+        serde_json::from_str(r#"{"k": 5, "switching": "Sign"}"#).unwrap();
+    assert_eq!(
+        law,
+        ExponentialReachingLaw::new(5.0, Switching::Sign).unwrap()
+    );
+    let obs: DisturbanceObserver<f64, 2> = serde_json::from_str(r#"{"gain": [40, 40]}"#).unwrap();
+    assert_eq!(obs, DisturbanceObserver::uniform(40.0).unwrap());
+    let f0 = Vector2::new(1.0, -2.0);
+    let text = serde_json::to_string(&obs.with_initial_estimate(f0).unwrap()).unwrap();
+    let back: DisturbanceObserver<f64, 2> = serde_json::from_str(&text).unwrap();
+    assert_eq!(back, obs.with_initial_estimate(f0).unwrap());
+    // Values the constructors refuse are refused, naming the parameter.
+    let cases = [
+        (
+            parse_err::<Switching<f64>>(r#"{"Tanh": {"lambda": -70}}"#),
+            "Λ",
+        ),
+        (
+            parse_err::<Switching<f64>>(r#"{"Saturation": {"phi": 0}}"#),
+            "Φ",
+        ),
+        (
+            parse_err::<Switching<f64>>(r#"{"Tanh": {"lambda": 1, "mu": 2}}"#),
+            "mu",
+        ),
+        (
+            parse_err::<ExponentialReachingLaw<f64>>(r#"{"k": 0, "switching": "Sign"}"#),
+            "k",
+        ),
+        (
+            parse_err::<ExponentialReachingLaw<f64>>(
+                r#"{"k": 1, "switching": {"Saturation": {"phi": -1}}}"#,
+            ),
+            "Φ",
+        ),
+        (
+            parse_err::<ConstantRateReachingLaw<f64>>(r#"{"switching": {"Tanh": {"lambda": 0}}}"#),
+            "Λ",
+        ),
+        (
+            parse_err::<DisturbanceObserver<f64, 2>>(r#"{"gain": [40, -1]}"#),
+            "observer gain",
+        ),
+        (
+            parse_err::<DisturbanceObserver<f64, 2>>(r#"{"gain": [40, 40], "initial": [0, 0]}"#),
+            "initial",
+        ),
+    ];
+    for (e, what) in cases {
+        assert!(e.contains(what), "{what}: {e}");
+    }
+}
+
+#[test]
+fn tolerances_that_would_never_finish_are_refused_by_every_consumer() {
+    use slidemode::sim::Tolerances;
+    use slidemode::sim::ode::DormandPrince;
+    let good = Tolerances {
+        rtol: 1e-6,
+        atol: 1e-9,
+        initial_step: 1e-3,
+        min_step: 1e-12,
+        max_step: 0.1,
+    };
+    let bad = [
+        (
+            Tolerances {
+                rtol: 0.0,
+                atol: 0.0,
+                ..good
+            },
+            "rtol",
+        ),
+        (
+            Tolerances {
+                min_step: 0.0,
+                ..good
+            },
+            "min_step",
+        ),
+        (
+            Tolerances {
+                initial_step: 0.0,
+                ..good
+            },
+            "initial_step",
+        ),
+        (
+            Tolerances {
+                max_step: f64::NAN,
+                ..good
+            },
+            "max_step",
+        ),
+    ];
+    for (tol, name) in bad {
+        assert_eq!(tol.validate().unwrap_err().name, name);
+        assert_eq!(
+            DormandPrince::<f64, nalgebra::Vector1<f64>>::new(tol)
+                .unwrap_err()
+                .name,
+            name
+        );
+        let e = SimConfig::new(1.0, 0.1, Integrator::DormandPrince(tol)).unwrap_err();
+        assert_eq!(e.name, name);
+    }
+    // A step below the resolution of t fails instead of spinning: at t = 1e9 a step of
+    // 1e-8 does not change t in f64 (its spacing there is 1.2e-7).
+    let mut dp = DormandPrince::<f64, nalgebra::Vector1<f64>>::new(Tolerances {
+        initial_step: 1e-8,
+        max_step: 1e-8,
+        ..good
+    })
+    .unwrap();
+    let mut f = |_t: f64, y: &nalgebra::Vector1<f64>| Ok::<_, ()>(-y);
+    let r = dp.advance(&mut f, 1e9, nalgebra::Vector1::new(1.0), 1e9 + 1.0);
+    assert!(
+        matches!(
+            r,
+            Err(slidemode::sim::ode::AdaptiveFailure::StepSizeUnderflow { .. })
+        ),
+        "{r:?}"
+    );
+}

@@ -100,7 +100,7 @@ fn dopri_fixed(p: &Problem, h: f64) -> f64 {
         min_step: h / 10.0,
         max_step: h,
     };
-    let mut dp = DormandPrince::new(tol);
+    let mut dp = DormandPrince::new(tol).unwrap();
     let y = dp.advance(&mut f, 0.0, (p.exact)(0.0), p.t_end).unwrap();
     assert_eq!(dp.stats().rejected, 0);
     assert_eq!(dp.stats().accepted, (p.t_end / h).round() as usize);
@@ -151,7 +151,7 @@ fn adaptive_dormand_prince_meets_its_tolerance_and_lands_on_the_end() {
                 min_step: 1e-12,
                 max_step: 0.5,
             };
-            let mut dp = DormandPrince::new(tol);
+            let mut dp = DormandPrince::new(tol).unwrap();
             let y = dp.advance(&mut f, 0.0, (p.exact)(0.0), p.t_end).unwrap();
             let err = (y - (p.exact)(p.t_end)).amax();
             // A local-error controller: the global error is within a few hundred tolerances.
@@ -493,7 +493,7 @@ fn a_collapsing_adaptive_step_is_a_typed_failure() {
         min_step: 1e-6,
         max_step: 0.1,
     };
-    let mut dp = DormandPrince::new(tol);
+    let mut dp = DormandPrince::new(tol).unwrap();
     let r = dp.advance(&mut f, 0.0, SVector::<f64, 1>::new(1.0), 2.0);
     match r {
         Err(slidemode::sim::ode::AdaptiveFailure::StepSizeUnderflow { t, h, .. }) => {

@@ -37,7 +37,7 @@ fn harmonic_oscillator_exact_solution() {
         "rk4 {}",
         y[0] - 10f64.cos()
     );
-    let mut dp = DormandPrince::new(tol(1e-10, 1e-12));
+    let mut dp = DormandPrince::new(tol(1e-10, 1e-12)).unwrap();
     let y = dp
         .advance(&mut f, 0.0, Vector2::new(1.0, 0.0), 10.0)
         .unwrap();

@@ -7,7 +7,15 @@ use nalgebra::SVector;
 ///
 /// Reaches s = 0 from s0 within |s0|/(K − δ) when |F̃| ≤ δ < K.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+// Deserialising validates: the only field is a `Switching`, which checks itself.
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(
+        deny_unknown_fields,
+        bound = "T: Real + serde::Serialize + serde::de::DeserializeOwned"
+    )
+)]
 pub struct ConstantRateReachingLaw<T> {
     switching: Switching<T>,
 }

@@ -7,6 +7,14 @@ use nalgebra::SVector;
 /// cited in the paper's introduction.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(
+        try_from = "ExponentialLawFields<T>",
+        into = "ExponentialLawFields<T>",
+        bound = "T: Real + serde::Serialize + serde::de::DeserializeOwned"
+    )
+)]
 pub struct ExponentialReachingLaw<T> {
     k: T,
     switching: Switching<T>,
@@ -30,6 +38,38 @@ impl<T: Real> ExponentialReachingLaw<T> {
     /// The switching function.
     pub fn switching(&self) -> Switching<T> {
         self.switching
+    }
+}
+
+/// The serialised form of an [`ExponentialReachingLaw`], validated by its `new`.
+#[cfg(feature = "serde")]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(
+    deny_unknown_fields,
+    bound = "T: Real + serde::Serialize + serde::de::DeserializeOwned"
+)]
+pub struct ExponentialLawFields<T: Real> {
+    /// The proportional rate k (> 0).
+    pub k: T,
+    /// The switching function.
+    pub switching: Switching<T>,
+}
+
+#[cfg(feature = "serde")]
+impl<T: Real> TryFrom<ExponentialLawFields<T>> for ExponentialReachingLaw<T> {
+    type Error = ParamError;
+    fn try_from(f: ExponentialLawFields<T>) -> Result<Self, ParamError> {
+        Self::new(f.k, f.switching)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl<T: Real> From<ExponentialReachingLaw<T>> for ExponentialLawFields<T> {
+    fn from(l: ExponentialReachingLaw<T>) -> Self {
+        Self {
+            k: l.k,
+            switching: l.switching,
+        }
     }
 }
 

@@ -20,6 +20,8 @@ pub use adaptive_super_twisting::{AdaptiveSuperTwistingParams, AdaptiveSuperTwis
 pub use any::AnyReachingLaw;
 pub use boundary_layer::{BoundaryLayerParams, BoundaryLayerReachingLaw};
 pub use constant_rate::ConstantRateReachingLaw;
+#[cfg(feature = "serde")]
+pub use exponential::ExponentialLawFields;
 pub use exponential::ExponentialReachingLaw;
 pub use modified::{ModifiedReachingLaw, ModifiedReachingLawParams};
 pub use nerl::{NerlParams, NerlVariant, NewExponentialReachingLaw};
@@ -28,6 +30,8 @@ pub use power_rate::{PowerRateParams, PowerRateReachingLaw};
 pub use super_twisting::{
     SuperTwistingCertificate, SuperTwistingParams, SuperTwistingReachingLaw, signed_sqrt,
 };
+#[cfg(feature = "serde")]
+pub use switching::SwitchingFields;
 pub use switching::{Switching, sign};
 
 use crate::context::SignalSink;

@@ -6,6 +6,10 @@ use nalgebra::SVector;
 /// Parameters of the modified reaching law, Eq. (14).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound = "T: Real + serde::Serialize + serde::de::DeserializeOwned")
+)]
 pub struct ModifiedReachingLawParams<T> {
     /// ∂0 ∈ (0, 1) (§5: 0.5): N(s) → ∂0 as |s| → ∞.
     pub delta0: T,

@@ -18,6 +18,10 @@ pub enum NerlVariant {
 /// Parameters of the NERL, Eq. (30).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound = "T: Real + serde::Serialize + serde::de::DeserializeOwned")
+)]
 pub struct NerlParams<T> {
     /// ∂ ∈ (0, 1) (§5: 0.5).
     pub delta: T,

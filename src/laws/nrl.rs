@@ -23,6 +23,10 @@ pub enum NrlMeasure {
 /// Parameters of the NRL, Eq. (31).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound = "T: Real + serde::Serialize + serde::de::DeserializeOwned")
+)]
 pub struct NrlParams<T> {
     /// k3 > 0, the proportional rate (§5: 5).
     pub k3: T,

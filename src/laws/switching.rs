@@ -4,8 +4,20 @@ use crate::error::{ParamError, check};
 use crate::scalar::Real;
 
 /// The switching function applied element-wise to s in a reaching law.
+///
+/// Built by [`tanh`](Self::tanh) / [`saturation`](Self::saturation) (validated); a
+/// value written as a literal is re-checked by every law that embeds it, and a
+/// deserialised one goes through the same checks.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(
+        try_from = "SwitchingFields<T>",
+        into = "SwitchingFields<T>",
+        bound = "T: Real + serde::Serialize + serde::de::DeserializeOwned"
+    )
+)]
 pub enum Switching<T> {
     /// sgn(s), with sgn(0) = 0 (Eq. 13, 14, 30, 31).
     #[default]
@@ -65,6 +77,48 @@ impl<T: Real> Switching<T> {
     /// `true` when the function is continuous (tanh, saturation).
     pub fn is_continuous(&self) -> bool {
         !matches!(self, Self::Sign)
+    }
+}
+
+/// The serialised form of a [`Switching`] (same variants), validated on the way in.
+#[cfg(feature = "serde")]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub enum SwitchingFields<T> {
+    /// sgn(s).
+    Sign,
+    /// tanh(Λ s).
+    Tanh {
+        /// Λ.
+        lambda: T,
+    },
+    /// sat(s/Φ).
+    Saturation {
+        /// Φ.
+        phi: T,
+    },
+}
+
+#[cfg(feature = "serde")]
+impl<T: Real> TryFrom<SwitchingFields<T>> for Switching<T> {
+    type Error = ParamError;
+    fn try_from(f: SwitchingFields<T>) -> Result<Self, ParamError> {
+        match f {
+            SwitchingFields::Sign => Ok(Self::Sign),
+            SwitchingFields::Tanh { lambda } => Self::tanh(lambda),
+            SwitchingFields::Saturation { phi } => Self::saturation(phi),
+        }
+    }
+}
+
+#[cfg(feature = "serde")]
+impl<T> From<Switching<T>> for SwitchingFields<T> {
+    fn from(s: Switching<T>) -> Self {
+        match s {
+            Switching::Sign => Self::Sign,
+            Switching::Tanh { lambda } => Self::Tanh { lambda },
+            Switching::Saturation { phi } => Self::Saturation { phi },
+        }
     }
 }
 

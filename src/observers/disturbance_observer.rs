@@ -13,6 +13,14 @@ use nalgebra::SVector;
 /// bounded-rate F it stays within sup|Ḟᵢ|/kᵢ.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(
+        try_from = "DisturbanceObserverFields<T, N>",
+        into = "DisturbanceObserverFields<T, N>",
+        bound = "T: Real + serde::Serialize + serde::de::DeserializeOwned"
+    )
+)]
 pub struct DisturbanceObserver<T: Real, const N: usize> {
     gain: SVector<T, N>,
     initial_estimate: SVector<T, N>,
@@ -43,6 +51,42 @@ impl<T: Real, const N: usize> DisturbanceObserver<T, N> {
     /// The observer gains kᵢ.
     pub fn gain(&self) -> &SVector<T, N> {
         &self.gain
+    }
+}
+
+/// The serialised form of a [`DisturbanceObserver`], validated by its constructors
+/// (`initial_estimate` defaults to 0).
+#[cfg(feature = "serde")]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(
+    deny_unknown_fields,
+    bound = "T: Real + serde::Serialize + serde::de::DeserializeOwned"
+)]
+pub struct DisturbanceObserverFields<T: Real, const N: usize> {
+    /// Gains kᵢ > 0.
+    pub gain: SVector<T, N>,
+    /// F̂(0), finite.
+    #[serde(default = "SVector::zeros")]
+    pub initial_estimate: SVector<T, N>,
+}
+
+#[cfg(feature = "serde")]
+impl<T: Real, const N: usize> TryFrom<DisturbanceObserverFields<T, N>>
+    for DisturbanceObserver<T, N>
+{
+    type Error = ParamError;
+    fn try_from(f: DisturbanceObserverFields<T, N>) -> Result<Self, ParamError> {
+        Self::new(f.gain)?.with_initial_estimate(f.initial_estimate)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl<T: Real, const N: usize> From<DisturbanceObserver<T, N>> for DisturbanceObserverFields<T, N> {
+    fn from(o: DisturbanceObserver<T, N>) -> Self {
+        Self {
+            gain: o.gain,
+            initial_estimate: o.initial_estimate,
+        }
     }
 }
 

@@ -11,6 +11,8 @@ mod null;
 
 pub use any::AnyObserver;
 pub use disturbance_observer::DisturbanceObserver;
+#[cfg(feature = "serde")]
+pub use disturbance_observer::DisturbanceObserverFields;
 pub use extended_state_observer::{ExtendedStateObserver, ExtendedStateObserverParams};
 pub use finite_time_disturbance_observer::{
     FiniteTimeDisturbanceObserver, FiniteTimeDisturbanceObserverParams,

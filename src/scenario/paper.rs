@@ -193,6 +193,10 @@ pub type PaperLoop<T> =
 /// All parameters of §5, with the interpretation choices in `reading`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound = "T: Real + serde::Serialize + serde::de::DeserializeOwned")
+)]
 pub struct PaperScenario<T: Real> {
     /// Interpretation choices.
     pub reading: PaperReading<T>,

@@ -293,7 +293,7 @@ impl<P, C, R> ClosedLoop<P, C, R> {
                 rec.allocate(self, n + 1, &y0)?;
                 let mut y = y0;
                 rec.record_evaluated(self, T::zero(), &y)?;
-                let mut dp = DormandPrince::new(tol);
+                let mut dp = DormandPrince::prevalidated(tol);
                 let mut f = |t, y: &StateOf<T, N, C>| self.derivative(t, y);
                 for k in 1..=n {
                     let t0 = time_at(k - 1, cfg.output_interval(), cfg.t_final());

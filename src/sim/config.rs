@@ -167,18 +167,7 @@ impl<T: Real> SimConfig<T> {
                 Some(period)
             }
             Integrator::DormandPrince(tol) => {
-                check::positive("rtol", tol.rtol)?;
-                check::positive("atol", tol.atol)?;
-                check::positive("initial_step", tol.initial_step)?;
-                check::positive("min_step", tol.min_step)?;
-                check::positive("max_step", tol.max_step)?;
-                if tol.min_step > tol.max_step {
-                    return Err(ParamError {
-                        name: "min_step",
-                        value: to_f64(tol.min_step),
-                        requirement: "<= max_step",
-                    });
-                }
+                tol.validate()?;
                 None
             }
         };

@@ -2,7 +2,8 @@
 //!
 //! The closed loop, the verification harness and the analytic test systems share these.
 
-use crate::scalar::{Real, lit};
+use crate::error::{ParamError, check};
+use crate::scalar::{Real, lit, to_f64};
 pub use crate::state::OdeState;
 
 /// One classical Runge–Kutta step of order 4 (Kutta 1901): y(t + h) from y(t).
@@ -37,6 +38,10 @@ pub fn rk4_step_from<T: Real, S: OdeState<T>, E>(
 }
 
 /// Error-control settings of the adaptive integrator.
+///
+/// A plain record: [`validate`](Self::validate) holds its one rule set, applied by every
+/// consumer ([`SimConfig::new`](super::SimConfig::new), [`DormandPrince::new`]), so a
+/// deserialised or literal value is checked wherever it is used.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Tolerances<T> {
@@ -50,6 +55,26 @@ pub struct Tolerances<T> {
     pub min_step: T,
     /// Largest step allowed.
     pub max_step: T,
+}
+
+impl<T: Real> Tolerances<T> {
+    /// Every field finite and > 0, and `min_step ≤ max_step` (zero tolerances or a zero
+    /// minimum step would let the step size shrink forever instead of failing).
+    pub fn validate(&self) -> Result<(), ParamError> {
+        check::positive("rtol", self.rtol)?;
+        check::positive("atol", self.atol)?;
+        check::positive("initial_step", self.initial_step)?;
+        check::positive("min_step", self.min_step)?;
+        check::positive("max_step", self.max_step)?;
+        if self.min_step > self.max_step {
+            return Err(ParamError {
+                name: "min_step",
+                value: to_f64(self.min_step),
+                requirement: "<= max_step",
+            });
+        }
+        Ok(())
+    }
 }
 
 /// Statistics of an adaptive integration.
@@ -189,8 +214,14 @@ pub struct DormandPrince<T, S> {
 }
 
 impl<T: Real, S: OdeState<T>> DormandPrince<T, S> {
-    /// A new integrator (its tolerances are validated by the caller's config).
-    pub fn new(tol: Tolerances<T>) -> Self {
+    /// A new integrator, with its tolerances validated ([`Tolerances::validate`]).
+    pub fn new(tol: Tolerances<T>) -> Result<Self, ParamError> {
+        tol.validate()?;
+        Ok(Self::prevalidated(tol))
+    }
+
+    /// For tolerances already checked (a [`SimConfig`](super::SimConfig)'s).
+    pub(crate) fn prevalidated(tol: Tolerances<T>) -> Self {
         Self {
             tol,
             h: tol.initial_step,
@@ -224,6 +255,11 @@ impl<T: Real, S: OdeState<T>> DormandPrince<T, S> {
         while t1 - t > eps {
             let last = self.h >= t1 - t;
             let h = if last { t1 - t } else { self.h };
+            // A step below t's resolution would never advance t: fail, not spin.
+            if t + h == t {
+                self.k1 = None;
+                return Err(AdaptiveFailure::StepSizeUnderflow { t, y, h });
+            }
             let (y_new, k7, err) = dopri5_step(f, t, &y, h, &k1)
                 .map_err(|error| AdaptiveFailure::Rhs { t, y, error })?;
             let e = scaled_rms(&err, &y, &y_new, &self.tol);
