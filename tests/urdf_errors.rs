@@ -465,3 +465,66 @@ fn tree_order_is_pinocchios() {
         ]
     );
 }
+
+/// The probe: a ~105 KB document of deeply nested elements used to overflow the
+/// stack inside urdf-rs (rc 134); it is now refused before parsing.
+#[test]
+fn deep_nesting_is_a_typed_error_not_a_stack_overflow() {
+    let depth = 15_000;
+    let deep = format!(
+        "{}{}{}",
+        "<visual>".repeat(depth),
+        "x",
+        "</visual>".repeat(depth)
+    );
+    let parts = [
+        link("base"),
+        format!("<link name=\"l1\">{deep}</link>"),
+        joint("j1", "revolute", "base", "l1"),
+    ];
+    let xml = robot(&parts);
+    assert!(xml.len() > 100_000);
+    let e = load_urdf_str(&xml, FILE).unwrap_err();
+    assert!(
+        // `link` spans two lines, so the nested elements start on line 2.
+        matches!(e, UrdfError::TooDeep { line: 2, limit, .. } if limit == slidemode::dynamics::MAX_URDF_DEPTH),
+        "{e}"
+    );
+    says(&e, &["nested deeper than 64"]);
+}
+
+#[test]
+fn oversized_files_and_element_counts_are_refused() {
+    use slidemode::dynamics::{MAX_URDF_BYTES, MAX_URDF_ELEMENTS};
+    // A file one byte over the limit is refused without reading it whole.
+    let dir = std::env::temp_dir().join(format!("slidemode-urdf-big-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("big.urdf");
+    let mut text = robot(&[link("base")]);
+    text.push_str(&" ".repeat(MAX_URDF_BYTES + 1 - text.len()));
+    std::fs::write(&path, &text).unwrap();
+    let e = load_urdf_file(&path).unwrap_err();
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert!(
+        matches!(e, UrdfError::TooLarge { bytes, .. } if bytes == MAX_URDF_BYTES as u64 + 1),
+        "{e}"
+    );
+    // A chain of more links and joints than the limit.
+    let n = MAX_URDF_ELEMENTS / 2 + 1;
+    let mut parts = vec![link("l0")];
+    for k in 1..=n {
+        parts.push(link(&format!("l{k}")));
+        parts.push(joint(
+            &format!("j{k}"),
+            "revolute",
+            &format!("l{}", k - 1),
+            &format!("l{k}"),
+        ));
+    }
+    let e = load(&parts).unwrap_err();
+    assert!(
+        matches!(e, UrdfError::TooManyElements { count, .. } if count == 2 * n + 1),
+        "{e}"
+    );
+    says(&e, &["links and joints"]);
+}

@@ -55,10 +55,14 @@ pub use description::{
 #[cfg(feature = "urdf")]
 pub mod urdf;
 #[cfg(feature = "urdf")]
+mod urdf_bounds;
+#[cfg(feature = "urdf")]
 mod urdf_error;
 
 #[cfg(feature = "urdf")]
 pub use urdf::{expect_dof, load_urdf_file, load_urdf_str};
+#[cfg(feature = "urdf")]
+pub use urdf_bounds::{MAX_URDF_BYTES, MAX_URDF_DEPTH, MAX_URDF_ELEMENTS};
 #[cfg(feature = "urdf")]
 pub use urdf_error::UrdfError;
 #[cfg(feature = "urdf")]

@@ -34,15 +34,21 @@
 //!   revolute joint, no rotational inertia either) would give M(q) a zero row: error
 //!   [`UrdfError::MissingInertial`]. URDF has no armature, so this is checked without
 //!   one; a massless body with mass below it (a wrist's intermediate link) is fine.
+//! - **Bounds.** A document above [`MAX_URDF_BYTES`](super::MAX_URDF_BYTES), nested
+//!   deeper than [`MAX_URDF_DEPTH`](super::MAX_URDF_DEPTH) or with more than
+//!   [`MAX_URDF_ELEMENTS`](super::MAX_URDF_ELEMENTS) links and joints is refused with a
+//!   typed error before it is built (deep nesting would overflow urdf-rs's recursion).
 //! - **Gravity** is Pinocchio's default (0, 0, −9.81) m/s²: URDF has no gravity. Set
 //!   [`ChainDescription::gravity`] (and the bodies' `dynamics.armature`) after loading if needed.
 
 use super::description::{
     BodyDescription, ChainDescription, Inertial, JointDynamics, JointLimits, JointType,
 };
+use super::urdf_bounds::{self, MAX_URDF_BYTES};
 use super::urdf_error::UrdfError;
 use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 use std::collections::HashMap;
+use std::io::Read;
 use std::path::Path;
 
 /// Pinocchio's default gravity (m/s²), used because URDF does not specify one.
@@ -62,10 +68,15 @@ pub const DEFAULT_GRAVITY: [f64; 3] = [0.0, 0.0, -9.81];
 pub fn load_urdf_file(path: impl AsRef<Path>) -> Result<ChainDescription, UrdfError> {
     let path = path.as_ref();
     let file = path.display().to_string();
-    let xml = std::fs::read_to_string(path).map_err(|source| UrdfError::Io {
+    let io = |source| UrdfError::Io {
         file: file.clone(),
         source,
-    })?;
+    };
+    // Read at most one byte past the limit: a huge file is refused, not loaded.
+    let mut xml = String::new();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(MAX_URDF_BYTES as u64 + 1).read_to_string(&mut xml))
+        .map_err(io)?;
     load_urdf_str(&xml, &file)
 }
 
@@ -90,6 +101,7 @@ pub fn load_urdf_file(path: impl AsRef<Path>) -> Result<ChainDescription, UrdfEr
 /// # Ok::<(), slidemode::dynamics::UrdfError>(())
 /// ```
 pub fn load_urdf_str(xml: &str, name: &str) -> Result<ChainDescription, UrdfError> {
+    urdf_bounds::check_text(xml, name)?;
     let robot = urdf_rs::read_from_string(xml).map_err(|e| {
         // urdf-rs reports an unknown joint type without the joint: find it.
         match unknown_joint_type(xml) {
@@ -104,6 +116,7 @@ pub fn load_urdf_str(xml: &str, name: &str) -> Result<ChainDescription, UrdfErro
             },
         }
     })?;
+    urdf_bounds::check_counts(robot.links.len(), robot.joints.len(), name)?;
     Loader::new(&robot, name).build()
 }
 

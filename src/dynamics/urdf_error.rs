@@ -171,4 +171,34 @@ pub enum UrdfError {
         /// The number of moving joints in the file.
         found: usize,
     },
+    /// The document is larger than [`MAX_URDF_BYTES`](super::MAX_URDF_BYTES).
+    #[error("{file}: {bytes} bytes, above the limit of {limit} for a URDF document")]
+    TooLarge {
+        /// The file.
+        file: String,
+        /// Its size.
+        bytes: u64,
+        /// The limit.
+        limit: u64,
+    },
+    /// Elements nested deeper than [`MAX_URDF_DEPTH`](super::MAX_URDF_DEPTH).
+    #[error("{file}:{line}: elements nested deeper than {limit} levels")]
+    TooDeep {
+        /// The file.
+        file: String,
+        /// The line of the first element too deep.
+        line: usize,
+        /// The limit.
+        limit: usize,
+    },
+    /// More links and joints than [`MAX_URDF_ELEMENTS`](super::MAX_URDF_ELEMENTS).
+    #[error("{file}: {count} links and joints, above the limit of {limit}")]
+    TooManyElements {
+        /// The file.
+        file: String,
+        /// Links plus joints.
+        count: usize,
+        /// The limit.
+        limit: usize,
+    },
 }
