@@ -18,11 +18,29 @@ pub struct ParamError {
 
 /// A model evaluation that cannot proceed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Error)]
+#[non_exhaustive]
 pub enum ModelError {
     /// The mass matrix M(q) is not symmetric positive definite at this configuration,
-    /// so q̈ = M⁻¹(…) is undefined.
-    #[error("the mass matrix is not positive definite at this configuration")]
-    SingularMassMatrix,
+    /// so q̈ = M⁻¹(…) is undefined: pivot `pivot` (0-based, a joint index) of its
+    /// factorisation (Cholesky, or the articulated-body D_i) is not > 0 or not finite.
+    #[error("the mass matrix is not positive definite at this configuration (pivot {pivot})")]
+    SingularMassMatrix {
+        /// The first pivot that is not > 0.
+        pivot: usize,
+    },
+    /// An input of the model is NaN or infinite.
+    #[error("`{argument}`[{index}] is not finite")]
+    NonFiniteInput {
+        /// The argument, e.g. `q`.
+        argument: &'static str,
+        /// The first non-finite entry.
+        index: usize,
+    },
+}
+
+/// The first index of `x` that is not finite, if any.
+pub(crate) fn first_non_finite<T: crate::scalar::Real>(x: &[T]) -> Option<usize> {
+    x.iter().position(|v| !v.is_finite())
 }
 
 /// Implements `TryFrom<Params> for Type` (validating through `Type::new`) and

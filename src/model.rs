@@ -61,9 +61,41 @@ pub trait RobotModel<T: Real, const N: usize> {
         bias: &SVector<T, N>,
         tau: &SVector<T, N>,
     ) -> Result<SVector<T, N>, ModelError> {
-        let chol = mass.cholesky().ok_or(ModelError::SingularMassMatrix)?;
-        Ok(chol.solve(&(tau - bias)))
+        cholesky_solve(mass, &(tau - bias))
     }
+}
+
+/// x = M⁻¹ r by Cholesky; on failure, the index of the first pivot that is not > 0.
+pub(crate) fn cholesky_solve<T: Real, const N: usize>(
+    m: &SMatrix<T, N, N>,
+    r: &SVector<T, N>,
+) -> Result<SVector<T, N>, ModelError> {
+    match m.cholesky() {
+        Some(chol) => Ok(chol.solve(r)),
+        None => Err(ModelError::SingularMassMatrix {
+            pivot: failing_pivot(m),
+        }),
+    }
+}
+
+/// The first k whose Cholesky pivot m_kk − Σ_{j<k} l_kj² is not > 0 (or not finite);
+/// N − 1 if none fails (round-off at the last pivot). Only on the error path.
+fn failing_pivot<T: Real, const N: usize>(m: &SMatrix<T, N, N>) -> usize {
+    let mut l = SMatrix::<T, N, N>::zeros();
+    for k in 0..N {
+        let d = m[(k, k)] - (0..k).fold(T::zero(), |acc, j| acc + l[(k, j)] * l[(k, j)]);
+        // `!(d > 0)` also catches NaN.
+        if !(d > T::zero() && d.is_finite()) {
+            return k;
+        }
+        let dk = d.sqrt();
+        l[(k, k)] = dk;
+        for i in k + 1..N {
+            let sum = (0..k).fold(T::zero(), |acc, j| acc + l[(i, j)] * l[(k, j)]);
+            l[(i, k)] = (m[(i, k)] - sum) / dk;
+        }
+    }
+    N.saturating_sub(1)
 }
 
 /// Lets a model be shared by reference (e.g. by the controller and the plant).
@@ -102,5 +134,45 @@ impl<T: Real, const N: usize, M: RobotModel<T, N> + ?Sized> RobotModel<T, N> for
         tau: &SVector<T, N>,
     ) -> Result<SVector<T, N>, ModelError> {
         (**self).solve_dynamics(mass, bias, tau)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::cholesky_solve;
+    use crate::error::ModelError;
+    use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
+
+    #[test]
+    fn a_failed_cholesky_names_its_first_bad_pivot() {
+        let singular = |pivot| ModelError::SingularMassMatrix { pivot };
+        // [[1, 2], [2, 1]]: l11 = 1, l21 = 2, d2 = 1 − 4 = −3 < 0.
+        let m = Matrix2::new(1.0, 2.0, 2.0, 1.0);
+        assert_eq!(
+            cholesky_solve(&m, &Vector2::zeros()).unwrap_err(),
+            singular(1)
+        );
+        assert_eq!(
+            cholesky_solve(&-m, &Vector2::zeros()).unwrap_err(),
+            singular(0)
+        );
+        // diag(4, 1, 0): pivots 2, 1, then 0 at index 2.
+        let m = Matrix3::from_diagonal(&Vector3::new(4.0, 1.0, 0.0));
+        assert_eq!(
+            cholesky_solve(&m, &Vector3::zeros()).unwrap_err(),
+            singular(2)
+        );
+        let mut m = Matrix3::identity();
+        m[(1, 1)] = f64::NAN;
+        assert_eq!(
+            cholesky_solve(&m, &Vector3::zeros()).unwrap_err(),
+            singular(1)
+        );
+        // And a good one solves: diag(4, 1) x = (2, 3) → x = (0.5, 3).
+        let m = Matrix2::new(4.0, 0.0, 0.0, 1.0);
+        assert_eq!(
+            cholesky_solve(&m, &Vector2::new(2.0, 3.0)),
+            Ok(Vector2::new(0.5, 3.0))
+        );
     }
 }

@@ -256,6 +256,7 @@ fn singular_mass_matrix_is_an_error_not_a_nan() {
     let z = nalgebra::Vector3::zeros();
     assert_eq!(
         slidemode::dynamics::aba(&chain, &z, &z, &z),
-        Err(slidemode::ModelError::SingularMassMatrix)
+        // Body 2 is the leaf: the backward pass meets its pivot first.
+        Err(slidemode::ModelError::SingularMassMatrix { pivot: 2 })
     );
 }

@@ -247,7 +247,8 @@ fn singular_mass_matrix_is_an_error() {
     let chain = DynamicChain::from_description(&d).unwrap();
     let mut ws = chain.workspace();
     assert_eq!(chain.crba(&mut ws, &[0.2]).unwrap()[(0, 0)], 0.0);
-    let singular = Err(DynamicsError::SingularMassMatrix);
+    // One body: its pivot D_0 is the one that fails.
+    let singular = Err(DynamicsError::SingularMassMatrix { joint: 0 });
     assert_eq!(
         chain.aba(&mut ws, &[0.2], &[0.0], &[1.0]).map(|_| ()),
         singular
@@ -270,6 +271,73 @@ fn singular_mass_matrix_is_an_error() {
     );
     assert_eq!(
         slidemode::dynamics::aba(&fixed, &q, &q, &q),
-        Err(slidemode::ModelError::SingularMassMatrix)
+        Err(slidemode::ModelError::SingularMassMatrix { pivot: 0 })
     );
+}
+
+/// A NaN or infinite input is a typed error naming the argument and entry on every
+/// fallible entry point of both paths, never an `Ok` full of NaN; the total (infallible)
+/// fixed-size functions propagate it (NaN in, NaN out), documented.
+#[test]
+fn non_finite_inputs_are_typed_errors_on_both_paths() {
+    let d = description("ur5");
+    let chain = DynamicChain::from_description(&d).unwrap();
+    let mut ws = chain.workspace();
+    let ok = [0.1; 6];
+    let mut bad = ok;
+    bad[3] = f64::NAN;
+    let err = |argument| Err(DynamicsError::NonFiniteInput { argument, index: 3 });
+    assert_eq!(chain.rnea(&mut ws, &ok, &bad, &ok).map(|_| ()), err("qd"));
+    assert_eq!(
+        chain.nonlinear_effects(&mut ws, &bad, &ok).map(|_| ()),
+        err("q")
+    );
+    assert_eq!(
+        chain.generalized_gravity(&mut ws, &bad).map(|_| ()),
+        err("q")
+    );
+    assert_eq!(chain.crba(&mut ws, &bad).map(|_| ()), err("q"));
+    assert_eq!(chain.aba(&mut ws, &ok, &ok, &bad).map(|_| ()), err("tau"));
+    assert_eq!(
+        chain.coriolis_matrix(&mut ws, &ok, &bad).map(|_| ()),
+        err("qd")
+    );
+    assert_eq!(
+        chain.inverse_mass_matrix(&mut ws, &bad).map(|_| ()),
+        err("q")
+    );
+    assert_eq!(
+        chain.forward_kinematics(&mut ws, &bad).map(|_| ()),
+        err("q")
+    );
+    assert_eq!(
+        chain.rnea_derivatives(&mut ws, &ok, &ok, &bad).map(|_| ()),
+        err("qdd")
+    );
+    assert_eq!(
+        chain.aba_derivatives(&mut ws, &bad, &ok, &ok).map(|_| ()),
+        err("q")
+    );
+    let mut inf = ok;
+    inf[3] = f64::INFINITY;
+    assert_eq!(chain.aba(&mut ws, &inf, &ok, &ok).map(|_| ()), err("q"));
+
+    let fixed = SerialChain::<f64, 6>::from_description(&d).unwrap();
+    let (okv, badv) = (SVector::from(ok), SVector::from(bad));
+    assert_eq!(
+        slidemode::dynamics::aba(&fixed, &okv, &badv, &okv),
+        Err(slidemode::ModelError::NonFiniteInput {
+            argument: "qd",
+            index: 3
+        })
+    );
+    assert_eq!(
+        slidemode::dynamics::inverse_mass_matrix(&fixed, &badv).map(|_| ()),
+        err("q")
+    );
+    assert_eq!(
+        slidemode::dynamics::aba_derivatives(&fixed, &okv, &okv, &badv).map(|_| ()),
+        err("tau")
+    );
+    assert!(slidemode::dynamics::rnea(&fixed, &badv, &okv, &okv)[0].is_nan());
 }

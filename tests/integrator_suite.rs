@@ -211,7 +211,7 @@ impl Plant<f64, 1> for FailsLate {
         u: &Vector1<f64>,
     ) -> Result<Vector1<f64>, ModelError> {
         if t >= 0.5 {
-            Err(ModelError::SingularMassMatrix)
+            Err(ModelError::SingularMassMatrix { pivot: 0 })
         } else {
             Oscillator.acceleration(t, x, u)
         }
@@ -451,7 +451,7 @@ fn failures_name_the_time_and_keep_the_samples_on_every_scheme() {
             .unwrap_err();
         assert_eq!(
             err.kind(),
-            FailureKind::Model(ModelError::SingularMassMatrix),
+            FailureKind::Model(ModelError::SingularMassMatrix { pivot: 0 }),
             "{integrator:?}"
         );
         assert!(

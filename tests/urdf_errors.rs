@@ -528,3 +528,23 @@ fn oversized_files_and_element_counts_are_refused() {
     );
     says(&e, &["links and joints"]);
 }
+
+#[test]
+fn welding_finite_links_into_an_infinite_body_is_an_error() {
+    let heavy = |name: &str| {
+        format!(
+            r#"<link name="{name}"><inertial><mass value="1e308"/>
+            <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>"#
+        )
+    };
+    let parts = [
+        link("base"),
+        heavy("l1"),
+        heavy("tool"),
+        joint("j1", "revolute", "base", "l1"),
+        joint("weld", "fixed", "l1", "tool"),
+    ];
+    let e = load(&parts).unwrap_err();
+    assert!(matches!(e, UrdfError::NonFinite { .. }), "{e}");
+    says(&e, &["`j1`", "welded"]);
+}

@@ -5,7 +5,7 @@ use super::description::JointType;
 use super::error::DynamicsError;
 use super::spatial::{ArticulatedInertia, Force, Motion, Transform};
 use super::storage::{Stack, Storage};
-use crate::error::ModelError;
+use crate::error::{ModelError, first_non_finite};
 use crate::scalar::Real;
 use nalgebra::{SVector, Vector3};
 
@@ -58,15 +58,21 @@ impl<T: Real, S: Storage> AbaData<T, S> {
 /// torques/forces (dim N). Output: joint accelerations q̈ (dim N). No allocation.
 ///
 /// # Errors
+/// [`ModelError::NonFiniteInput`] for a NaN or infinite entry of `q`, `qd` or `tau`;
 /// [`ModelError::SingularMassMatrix`] when some D_i is not > 0 (or not finite): the
 /// D_i are the pivots of M, so this happens exactly when M(q) is not positive definite
-/// (e.g. a massless, armature-free leaf body), or when an input is NaN.
+/// (e.g. a massless, armature-free leaf body).
 pub fn aba<T: Real, const N: usize>(
     chain: &SerialChain<T, N>,
     q: &SVector<T, N>,
     qd: &SVector<T, N>,
     tau: &SVector<T, N>,
 ) -> Result<SVector<T, N>, ModelError> {
+    for (argument, x) in [("q", q), ("qd", qd), ("tau", tau)] {
+        if let Some(index) = first_non_finite(x.as_slice()) {
+            return Err(ModelError::NonFiniteInput { argument, index });
+        }
+    }
     let mut d = AbaData::<T, Stack<N>>::new(N);
     let mut qdd = SVector::<T, N>::zeros();
     aba_into(
@@ -78,7 +84,13 @@ pub fn aba<T: Real, const N: usize>(
         tau.as_slice(),
         qdd.as_mut_slice(),
     )
-    .map_err(|_| ModelError::SingularMassMatrix)?;
+    .map_err(|e| match e {
+        DynamicsError::SingularMassMatrix { joint } => {
+            ModelError::SingularMassMatrix { pivot: joint }
+        }
+        // `aba_into` fails only on a pivot; keep the index unknown otherwise.
+        _ => ModelError::SingularMassMatrix { pivot: 0 },
+    })?;
     Ok(qdd)
 }
 
@@ -118,7 +130,7 @@ pub(crate) fn aba_into<T: Real, S: Storage>(
     for i in (0..n).rev() {
         let b = &bodies[i];
         u_axis[i] = column(b, &ia[i]);
-        inv_d[i] = pivot_inverse(b, &u_axis[i])?;
+        inv_d[i] = pivot_inverse(b, &u_axis[i], i)?;
         u[i] = tau[i] - b.project(&pa[i]);
         if let Some(p) = b.parent {
             let mut ia_a = ia[i];
@@ -146,13 +158,17 @@ pub(crate) fn aba_into<T: Real, S: Storage>(
 /// 1 / D_i with D_i = S_iᵀ U_i + J_i, the articulated-body pivot.
 ///
 /// # Errors
-/// [`DynamicsError::SingularMassMatrix`] unless D_i > 0 and finite.
+/// [`DynamicsError::SingularMassMatrix`] (naming joint `i`) unless D_i > 0 and finite.
 #[inline]
-pub(crate) fn pivot_inverse<T: Real>(b: &Body<T>, u_axis: &Force<T>) -> Result<T, DynamicsError> {
+pub(crate) fn pivot_inverse<T: Real>(
+    b: &Body<T>,
+    u_axis: &Force<T>,
+    i: usize,
+) -> Result<T, DynamicsError> {
     let d = b.project(u_axis) + b.armature;
     // `!(d > 0)` also rejects NaN.
     if !(d > T::zero() && d.is_finite()) {
-        return Err(DynamicsError::SingularMassMatrix);
+        return Err(DynamicsError::SingularMassMatrix { joint: i });
     }
     Ok(T::one() / d)
 }

@@ -1,7 +1,7 @@
 //! Analytic derivatives of RNEA (∂τ/∂q, ∂τ/∂q̇) and of ABA (∂q̈/∂q, ∂q̈/∂q̇).
 
 use super::chain::{Body, SerialChain};
-use super::error::DynamicsError;
+use super::error::{DynamicsError, check_finite};
 use super::minverse::{MinverseData, minverse_into};
 use super::rnea::{RneaData, rnea_into};
 use super::spatial::{Force, Motion};
@@ -113,6 +113,7 @@ pub fn rnea_derivatives<T: Real, const N: usize>(
 /// Inputs: `q`, `qd`, `tau` (dim N). Output: (∂q̈/∂q, ∂q̈/∂q̇). No allocation.
 ///
 /// # Errors
+/// [`DynamicsError::NonFiniteInput`] for a NaN or infinite input;
 /// [`DynamicsError::SingularMassMatrix`] when M(q) is not positive definite.
 pub fn aba_derivatives<T: Real, const N: usize>(
     chain: &SerialChain<T, N>,
@@ -120,6 +121,11 @@ pub fn aba_derivatives<T: Real, const N: usize>(
     qd: &SVector<T, N>,
     tau: &SVector<T, N>,
 ) -> Result<(SMatrix<T, N, N>, SMatrix<T, N, N>), DynamicsError> {
+    check_finite(&[
+        ("q", q.as_slice()),
+        ("qd", qd.as_slice()),
+        ("tau", tau.as_slice()),
+    ])?;
     let mut d = AbaDerivativesData::<T, Stack<N>>::new(N);
     let mut ddq = SVector::<T, N>::zeros();
     let mut minv = SMatrix::<T, N, N>::zeros();

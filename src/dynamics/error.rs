@@ -4,6 +4,19 @@
 use alloc::string::String;
 use thiserror::Error;
 
+/// [`DynamicsError::NonFiniteInput`] for the first NaN or infinite entry of the named
+/// arguments.
+pub(crate) fn check_finite<T: crate::scalar::Real>(
+    args: &[(&'static str, &[T])],
+) -> Result<(), DynamicsError> {
+    for &(argument, x) in args {
+        if let Some(index) = crate::error::first_non_finite(x) {
+            return Err(DynamicsError::NonFiniteInput { argument, index });
+        }
+    }
+    Ok(())
+}
+
 /// A description of an arm that fails validation.
 ///
 /// `body` is the index in [`ChainDescription::bodies`](super::ChainDescription::bodies)
@@ -57,9 +70,21 @@ pub enum DynamicsError {
     },
 
     /// M(q) is not positive definite (an articulated-body pivot D_i ≤ 0 or not finite),
-    /// e.g. a massless, armature-free leaf body, or a NaN input.
-    #[error("the mass matrix is singular (an articulated-body pivot is not > 0)")]
-    SingularMassMatrix,
+    /// e.g. a massless, armature-free leaf body.
+    #[error("the mass matrix is singular (the articulated-body pivot D_{joint} is not > 0)")]
+    SingularMassMatrix {
+        /// The joint whose pivot D_i failed (0-based).
+        joint: usize,
+    },
+
+    /// An input of an algorithm is NaN or infinite.
+    #[error("`{argument}`[{index}] is not finite")]
+    NonFiniteInput {
+        /// The argument, e.g. `q`.
+        argument: &'static str,
+        /// The first non-finite entry.
+        index: usize,
+    },
 
     /// A DOF beyond what [`dispatch`](super::dispatch) instantiates.
     #[error("the chain has {dof} degrees of freedom; the fixed-size dispatch covers 1..={max}")]

@@ -1,7 +1,7 @@
 //! M(q)⁻¹ directly, by an articulated-body recursion (no M formed, no factorisation).
 
 use super::chain::{Body, SerialChain, world_axis, world_placements};
-use super::error::DynamicsError;
+use super::error::{DynamicsError, check_finite};
 use super::spatial::{ArticulatedInertia, Force, Motion, Transform};
 use super::storage::{Stack, Storage};
 use crate::scalar::Real;
@@ -56,12 +56,14 @@ impl<T: Real, S: Storage> MinverseData<T, S> {
 /// Input: `q` (dim N). Output: M⁻¹, N×N. No allocation.
 ///
 /// # Errors
+/// [`DynamicsError::NonFiniteInput`] for a NaN or infinite `q`;
 /// [`DynamicsError::SingularMassMatrix`] when some D_i is not > 0 (M not positive
-/// definite) or an input is NaN.
+/// definite).
 pub fn inverse_mass_matrix<T: Real, const N: usize>(
     chain: &SerialChain<T, N>,
     q: &SVector<T, N>,
 ) -> Result<SMatrix<T, N, N>, DynamicsError> {
+    check_finite(&[("q", q.as_slice())])?;
     let mut d = MinverseData::<T, Stack<N>>::new(N);
     let mut m = SMatrix::<T, N, N>::zeros();
     minverse_into(chain.bodies(), &mut d, q.as_slice(), m.as_mut_slice())?;
@@ -93,7 +95,7 @@ pub(crate) fn minverse_into<T: Real, S: Storage>(
         let dii = axes[i].dot(&u_axis[i]) + b.armature;
         // `!(d > 0)` also rejects NaN.
         if !(dii > T::zero() && dii.is_finite()) {
-            return Err(DynamicsError::SingularMassMatrix);
+            return Err(DynamicsError::SingularMassMatrix { joint: i });
         }
         inv_d[i] = T::one() / dii;
         let (ji, ui, inv) = (axes[i], u_axis[i], inv_d[i]);

@@ -22,6 +22,14 @@
 //! | ∂τ/∂q, ∂τ/∂q̇ | [`rnea_derivatives`] | `rnea_derivatives` |
 //! | ∂q̈/∂q, ∂q̈/∂q̇ | [`aba_derivatives`] | `aba_derivatives` |
 //!
+//! **Non-finite inputs.** Every run-time-N method, and the fallible fixed-N functions
+//! ([`aba`], [`inverse_mass_matrix`], [`aba_derivatives`]), refuse a NaN or infinite
+//! input with [`DynamicsError::NonFiniteInput`] (or `ModelError::NonFiniteInput`) naming
+//! the argument and entry. The infallible fixed-N functions are total: a non-finite input
+//! gives a non-finite output, at no cost to the hot path; the simulator stops a run on
+//! it (`FailureKind::NonFinite`). A singular M(q) is one error kind everywhere, naming the
+//! first pivot that is not > 0.
+//!
 //! [`dispatch`] runs fixed-size code (any controller composition) on a chain whose DOF is
 //! known only at run time. Chains come from a description, a URDF file
 //! ([`load_urdf_file`], feature `urdf`), a DH table ([`DhTable`]) or the article's arm

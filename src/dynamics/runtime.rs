@@ -11,7 +11,7 @@ use super::derivatives::{
     AbaDerivativesData, AbaDerivativesOut, RneaDerivativesData, aba_derivatives_into,
     rnea_derivatives_into,
 };
-use super::error::DynamicsError;
+use super::error::{DynamicsError, check_finite};
 use super::kinematics::{JacobianFrame, KinematicsData, jacobian_into, placements_into};
 use super::minverse::{MinverseData, minverse_into};
 use super::rnea::{GravityData, RneaData, gravity_into, rnea_into};
@@ -133,7 +133,7 @@ impl<T: Real> DynamicChain<T> {
                 });
             }
         }
-        Ok(())
+        check_finite(args)
     }
 
     /// τ = RNEA(q, q̇, q̈); see [`rnea`](super::rnea).

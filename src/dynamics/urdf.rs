@@ -458,6 +458,15 @@ impl<'a> Loader<'a> {
             return Err(UrdfError::NoMovingJoint { file: self.file() });
         }
         for (b, y) in bodies.iter_mut().zip(&body_inertia) {
+            // Finite links can still weld into an infinite body (two masses of 1e308).
+            let finite =
+                y.mass.is_finite() && y.com.iter().chain(y.inertia.iter()).all(|v| v.is_finite());
+            if !finite {
+                return Err(UrdfError::NonFinite {
+                    file: self.file(),
+                    element: format!("the inertia of body `{}` with its welded links", b.name),
+                });
+            }
             b.inertial = Inertial {
                 mass: y.mass,
                 com: y.com.into(),

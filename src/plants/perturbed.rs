@@ -166,10 +166,7 @@ where
             let g0 = self.nominal.gravity(&x.q);
             (b0 - g0) * (one + a.coriolis) + g0 * (one + a.gravity)
         };
-        let chol = (m0 * (one + a.mass))
-            .cholesky()
-            .ok_or(ModelError::SingularMassMatrix)?;
-        Ok(chol.solve(&(tau - bias)))
+        crate::model::cholesky_solve(&(m0 * (one + a.mass)), &(tau - bias))
     }
 }
 

@@ -273,8 +273,11 @@ impl<T: Real> RobotModel<T, 2> for TwoLinkArm<T> {
         let (m11, m12, m22) = (m[(0, 0)], m[(0, 1)], m[(1, 1)]);
         let det = m11 * m22 - m12 * m12;
         // Written so that NaN entries also fail.
-        if !(m11 > T::zero() && det > T::zero()) {
-            return Err(ModelError::SingularMassMatrix);
+        if !(m11 > T::zero()) {
+            return Err(ModelError::SingularMassMatrix { pivot: 0 });
+        }
+        if !(det > T::zero()) {
+            return Err(ModelError::SingularMassMatrix { pivot: 1 });
         }
         let r = tau - b;
         Ok(Vector2::new(

@@ -89,6 +89,7 @@ pub struct StepStats {
 
 /// Why an adaptive integration stopped.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub enum AdaptiveFailure<T, S, E> {
     /// The right-hand side failed.
     Rhs {

@@ -12,6 +12,7 @@ use thiserror::Error;
 
 /// Why a check did not pass.
 #[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
 pub enum VerifyError {
     /// A case on which the claim fails (shrunk by proptest).
     #[error("{0}")]
