@@ -273,10 +273,10 @@ impl<T: Real> RobotModel<T, 2> for TwoLinkArm<T> {
         let (m11, m12, m22) = (m[(0, 0)], m[(0, 1)], m[(1, 1)]);
         let det = m11 * m22 - m12 * m12;
         // Written so that NaN entries also fail.
-        if !(m11 > T::zero()) {
+        if !(m11 > T::zero() && m11.is_finite()) {
             return Err(ModelError::SingularMassMatrix { pivot: 0 });
         }
-        if !(det > T::zero()) {
+        if !(det > T::zero() && det.is_finite()) {
             return Err(ModelError::SingularMassMatrix { pivot: 1 });
         }
         let r = tau - b;
