@@ -272,6 +272,12 @@ fn deserialised_switching_laws_and_observers_are_validated() {
             parse_err::<DisturbanceObserver<f64, 2>>(r#"{"gain": [40, 40], "initial": [0, 0]}"#),
             "initial",
         ),
+        (
+            parse_err::<slidemode::observers::AnyObserver<f64, 2>>(
+                r#"{"Disturbance": {"gain": [0, 40]}}"#,
+            ),
+            "observer gain",
+        ),
     ];
     for (e, what) in cases {
         assert!(e.contains(what), "{what}: {e}");

@@ -148,6 +148,12 @@ impl Source {
             key: "(top level)".into(),
             message: format!("cannot read the file: {e}"),
         })?;
+        Self::from_text(path, text)
+    }
+
+    /// Parses `text` as the contents of `path` (whose extension decides the format).
+    pub fn from_text(path: &Path, text: String) -> Result<Self, FileError> {
+        let file = path.display().to_string();
         let format = if path.extension().is_some_and(|e| e == "json") {
             Format::Json
         } else {
