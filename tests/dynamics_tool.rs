@@ -1,26 +1,21 @@
-//! The `dynamics` tool (`slidemode::dynamics::tool::run`, the logic of
-//! `examples/dynamics.rs`): on each reference data file its output matches Pinocchio
-//! to the tolerances; bad robot or states files give a clear error and leave no output
-//! file (and no temporary file) behind.
+//! `slidemode dynamics`: on each reference data file its output matches Pinocchio to the
+//! tolerances; bad command lines exit 2, bad robot or states files exit 1 with a clear
+//! error and leave no output file (and no temporary file) behind. The states-file parser
+//! (`src/bin/slidemode/states.rs`) is included here too, to check its typed errors.
 
+mod cli_support;
 mod pinocchio_reference;
 
+#[allow(dead_code)]
+#[path = "../src/bin/slidemode/states.rs"]
+mod states;
+
+use cli_support::{bin, scratch};
 use pinocchio_reference::{MODELS, extras_path, flat, json_path, load, max_rel_err, urdf_path};
 use serde_json::Value;
-use slidemode::dynamics::tool::{Outcome, ToolError, run};
-use slidemode::dynamics::{DynamicsError, UrdfError};
-use std::path::{Path, PathBuf};
-
-/// A fresh, empty directory for one test.
-fn scratch_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!(
-        "slidemode-dynamics-tool-{}-{name}",
-        std::process::id()
-    ));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use states::{StatesError, parse_states};
+use std::path::Path;
+use std::process::Output;
 
 fn entries(dir: &Path) -> Vec<String> {
     let mut names: Vec<String> = std::fs::read_dir(dir)
@@ -31,15 +26,39 @@ fn entries(dir: &Path) -> Vec<String> {
     names
 }
 
-fn run_tool(urdf: &Path, states: &Path, out: &Path) -> Result<Outcome, ToolError> {
-    run([
-        "--urdf",
-        urdf.to_str().unwrap(),
-        "--states",
-        states.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ])
+fn run_tool(urdf: &Path, states: &Path, out: &Path) -> Output {
+    bin()
+        .arg("dynamics")
+        .arg("--urdf")
+        .arg(urdf)
+        .arg("--states")
+        .arg(states)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .expect("spawn slidemode")
+}
+
+/// Runs the tool, expecting success; returns stdout.
+fn run_ok(urdf: &Path, states: &Path, out: &Path) -> String {
+    let o = run_tool(urdf, states, out);
+    assert!(
+        o.status.success(),
+        "{:?}: {}",
+        o.status,
+        String::from_utf8_lossy(&o.stderr)
+    );
+    String::from_utf8(o.stdout).unwrap()
+}
+
+/// The summary's comparison line of `field` (`  tau  8.0e-15`), as printed.
+fn reported<'a>(stdout: &'a str, field: &str) -> &'a str {
+    stdout
+        .lines()
+        .filter_map(|l| l.trim().split_once(' '))
+        .find(|(f, _)| *f == field)
+        .map(|(_, v)| v.trim())
+        .unwrap_or_else(|| panic!("{field} not compared in:\n{stdout}"))
 }
 
 fn rows(v: &Value) -> Vec<Vec<f64>> {
@@ -50,21 +69,28 @@ fn mats(v: &Value) -> Vec<Vec<Vec<f64>>> {
     serde_json::from_value(v.clone()).unwrap()
 }
 
+fn read_json(p: &Path) -> Value {
+    serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
+}
+
 /// Each reference data file is a valid states file (its `model` gives gravity and
-/// armature); the output matches the reference's results.
+/// armature); the output matches the reference's results, and the summary prints the
+/// same differences.
 #[test]
 fn output_matches_the_reference_data() {
-    let dir = scratch_dir("reference");
+    let dir = scratch("dyn-reference");
     for model in MODELS {
         let out = dir.join(format!("{model}.out.json"));
-        let outcome = run_tool(&urdf_path(model), &json_path(model), &out).unwrap();
-        let Outcome::Wrote(summary) = outcome else {
-            panic!("expected output")
-        };
+        let stdout = run_ok(&urdf_path(model), &json_path(model), &out);
         let r = load(model);
-        assert_eq!(summary.states, r.q.len());
-        assert_eq!(summary.dof, r.q[0].len());
-        let o: Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+        let head = format!(
+            "({} DOF): {} states -> {}",
+            r.q[0].len(),
+            r.q.len(),
+            out.display()
+        );
+        assert!(stdout.lines().next().unwrap().contains(&head), "{stdout}");
+        let o = read_json(&out);
         let err2 = |field: &str, reference: &[Vec<f64>]| {
             max_rel_err(&flat(&rows(&o[field])), &flat(reference))
         };
@@ -88,18 +114,7 @@ fn output_matches_the_reference_data() {
         ];
         for (field, err, tol) in errors {
             assert!(err <= tol, "{model}: {field} off by {err:e}");
-            // The summary's own comparison reports the same number.
-            let reported = summary
-                .comparisons
-                .iter()
-                .find(|(f, _)| *f == field)
-                .unwrap()
-                .1
-                .unwrap();
-            assert!(
-                (reported - err).abs() <= 1e-300 + err * 1e-12,
-                "{model}: {field} summary {reported:e} vs {err:e}"
-            );
+            assert_eq!(reported(&stdout, field), format!("{err:.1e}"), "{model}");
         }
         assert_eq!(rows(&o["q"]), r.q, "inputs are echoed");
         assert_eq!(o["model"]["joints"].as_array().unwrap().len(), r.q[0].len());
@@ -108,6 +123,7 @@ fn output_matches_the_reference_data() {
             r.json["model"]["gravity_linear"]
         );
         assert_eq!(o["model"]["armature"], r.json["model"]["armature"]);
+        assert_eq!(o["meta"]["n_samples"], r.q.len());
     }
     assert_eq!(
         entries(&dir).len(),
@@ -115,27 +131,22 @@ fn output_matches_the_reference_data() {
         "only the outputs: {:?}",
         entries(&dir)
     );
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
-/// Top-level `gravity` and `armature` take precedence over the `model` object.
 /// The tool also writes the kinematics and derivatives in the layout of
 /// `tests/data/extras/*.json`; run on an extras file (with the reference `model` for
 /// gravity and armature) it matches Pinocchio's values.
 #[test]
 fn output_matches_the_extras_data() {
-    let dir = scratch_dir("extras");
+    let dir = scratch("dyn-extras");
     for model in MODELS {
-        let mut states: Value =
-            serde_json::from_str(&std::fs::read_to_string(extras_path(model)).unwrap()).unwrap();
+        let mut states = read_json(&extras_path(model));
         states["model"] = load(model).json["model"].clone();
         let file = dir.join(format!("{model}.states.json"));
         std::fs::write(&file, states.to_string()).unwrap();
         let out = dir.join(format!("{model}.out.json"));
-        let Outcome::Wrote(summary) = run_tool(&urdf_path(model), &file, &out).unwrap() else {
-            panic!("expected output")
-        };
-        assert_eq!(summary.states, 50);
+        let stdout = run_ok(&urdf_path(model), &file, &out);
+        assert!(stdout.contains(": 50 states -> "), "{stdout}");
         for (field, tol) in [
             ("oMi_rotation", 1e-12),
             ("oMi_translation", 1e-12),
@@ -147,22 +158,34 @@ fn output_matches_the_extras_data() {
             ("dddq_dq", 1e-10),
             ("dddq_dv", 1e-10),
         ] {
-            let err = summary
-                .comparisons
-                .iter()
-                .find(|(f, _)| *f == field)
-                .unwrap_or_else(|| panic!("{model}: {field} not compared"))
-                .1
-                .unwrap_or_else(|| panic!("{model}: {field} of another shape"));
+            let printed = reported(&stdout, field);
+            let err: f64 = printed
+                .parse()
+                .unwrap_or_else(|_| panic!("{model}: {field}: {printed}"));
             assert!(err <= tol, "{model}: {field} off by {err:e}");
         }
     }
-    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A states file whose `tau` has another shape is reported as not compared.
+#[test]
+fn results_of_another_shape_are_not_compared() {
+    let dir = scratch("dyn-shape");
+    let states = dir.join("states.json");
+    std::fs::write(
+        &states,
+        r#"{"q": [[0.3, -0.2]], "v": [[0, 0]], "a": [[0, 0]], "tau2": [[0, 0]],
+            "tau": [[1, 2, 3]], "g": [[0, "x"]]}"#,
+    )
+    .unwrap();
+    let stdout = run_ok(&urdf_path("twolink_rigid"), &states, &dir.join("o.json"));
+    assert_eq!(reported(&stdout, "tau"), "not compared (other shape)");
+    assert_eq!(reported(&stdout, "g"), "not compared (other shape)");
 }
 
 #[test]
 fn gravity_and_armature_overrides() {
-    let dir = scratch_dir("overrides");
+    let dir = scratch("dyn-overrides");
     let states = dir.join("states.json");
     std::fs::write(
         &states,
@@ -172,8 +195,8 @@ fn gravity_and_armature_overrides() {
     )
     .unwrap();
     let out = dir.join("out.json");
-    run_tool(&urdf_path("twolink_rigid"), &states, &out).unwrap();
-    let o: Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    run_ok(&urdf_path("twolink_rigid"), &states, &out);
+    let o = read_json(&out);
     assert_eq!(rows(&o["g"]), [[0.0, 0.0]], "zero gravity");
     assert_eq!(o["model"]["armature"], serde_json::json!([2.0, 0.5]));
     // M22 of twolink_rigid = m2 r2² + J2 = 1.5·0.25 + 5, plus the armature 0.5.
@@ -183,13 +206,12 @@ fn gravity_and_armature_overrides() {
         "{}",
         m[0][1][1]
     );
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
-/// One failing run: the error, with nothing written (a file already at `--out` is
-/// left untouched, and no temporary file remains).
-fn fails(name: &str, urdf: Option<&str>, states: Option<&str>) -> (ToolError, String) {
-    let dir = scratch_dir(name);
+/// One failing run: exit code 1 with nothing written (a file already at `--out` is
+/// left untouched, and no temporary file remains); returns stderr.
+fn fails(name: &str, urdf: Option<&str>, states: Option<&str>) -> String {
+    let dir = scratch(&format!("dyn-{name}"));
     let urdf_file = match urdf {
         Some(xml) => {
             let p = dir.join("robot.urdf");
@@ -209,16 +231,16 @@ fn fails(name: &str, urdf: Option<&str>, states: Option<&str>) -> (ToolError, St
     let out = dir.join("out.json");
     std::fs::write(&out, "previous").unwrap();
     let before = entries(&dir);
-    let e = run_tool(&urdf_file, &states_file, &out).unwrap_err();
+    let o = run_tool(&urdf_file, &states_file, &out);
+    let err = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert_eq!(o.status.code(), Some(1), "{name}: {err}");
     assert_eq!(entries(&dir), before, "{name}: the directory changed");
     assert_eq!(
         std::fs::read_to_string(&out).unwrap(),
         "previous",
         "{name}: output touched"
     );
-    std::fs::remove_dir_all(&dir).unwrap();
-    let msg = e.to_string();
-    (e, msg)
+    err
 }
 
 const LINK: &str = r#"<link name="l1"><inertial><mass value="1"/><origin xyz="1 0 0"/>
@@ -230,45 +252,34 @@ fn robot(body: &str) -> String {
 
 #[test]
 fn bad_robot_files() {
-    let (e, msg) = fails(
+    let msg = fails(
         "missing_inertial",
         Some(&robot(
             r#"<link name="l1"/><joint name="j1" type="revolute"><parent link="base"/><child link="l1"/></joint>"#,
         )),
         None,
     );
-    assert!(
-        matches!(e, ToolError::Urdf(UrdfError::MissingInertial { .. })),
-        "{e:?}"
-    );
     assert!(msg.contains("robot.urdf") && msg.contains("`l1`"), "{msg}");
 
-    let (e, msg) = fails(
+    let msg = fails(
         "unknown_type",
         Some(&robot(&format!(
             r#"{LINK}<joint name="j1" type="ball"><parent link="base"/><child link="l1"/></joint>"#
         ))),
         None,
     );
-    assert!(
-        matches!(e, ToolError::Urdf(UrdfError::UnknownJointType { .. })),
-        "{e:?}"
-    );
     assert!(msg.contains("`j1`") && msg.contains("ball"), "{msg}");
 
-    let (e, _) = fails(
+    let msg = fails(
         "planar",
         Some(&robot(&format!(
             r#"{LINK}<joint name="j1" type="planar"><parent link="base"/><child link="l1"/></joint>"#
         ))),
         None,
     );
-    assert!(
-        matches!(e, ToolError::Urdf(UrdfError::UnsupportedJoint { .. })),
-        "{e:?}"
-    );
+    assert!(msg.contains("planar"), "{msg}");
 
-    let (e, msg) = fails(
+    let msg = fails(
         "loop",
         Some(&robot(&format!(
             r#"{LINK}<link name="l2"/><joint name="j1" type="revolute"><parent link="base"/><child link="l1"/></joint>
@@ -277,130 +288,130 @@ fn bad_robot_files() {
         ))),
         None,
     );
-    assert!(
-        matches!(e, ToolError::Urdf(UrdfError::MultipleParents { .. })),
-        "{e:?}"
-    );
     assert!(msg.contains("two parents"), "{msg}");
 
-    let (e, msg) = fails(
+    let msg = fails(
         "malformed_xml",
         Some("<robot name=\"bad\"><link name=\"base\">"),
         None,
     );
-    assert!(
-        matches!(e, ToolError::Urdf(UrdfError::Parse { .. })),
-        "{e:?}"
-    );
     assert!(msg.contains("malformed URDF"), "{msg}");
 }
 
+/// The binary's message for a states file the parser refuses: the file, then the place.
 #[test]
 fn bad_states_files() {
-    let ok_rows = r#""q": [[0.1, 0.2]], "v": [[0, 0]], "a": [[0, 0]], "tau2": [[0, 0]]"#;
-
-    let (e, msg) = fails(
+    let msg = fails(
         "wrong_width",
         Some(&std::fs::read_to_string(urdf_path("ur5")).unwrap()),
         None,
     );
     assert!(
-        matches!(&e, ToolError::WrongWidth { at, expected: 6, found: 2, .. } if at == "q[0]"),
-        "{e:?}"
-    );
-    assert!(
-        msg.contains("twolink_armature.json") && msg.contains("q[0]"),
+        msg.contains("twolink_armature.json: `q[0]` has 2 entries, expected 6"),
         "{msg}"
     );
-
-    let (e, msg) = fails(
-        "missing_field",
-        None,
-        Some(r#"{"q": [[0, 0]], "v": [[0, 0]], "tau2": [[0, 0]]}"#),
-    );
-    assert!(
-        matches!(e, ToolError::MissingField { field: "a", .. }),
-        "{e:?}"
-    );
-    assert!(msg.contains("missing field `a`"), "{msg}");
-
-    let (e, msg) = fails(
+    let msg = fails(
         "non_numeric",
         None,
         Some(r#"{"q": [[0, 0]], "v": [[0, "fast"]], "a": [[0, 0]], "tau2": [[0, 0]]}"#),
     );
     assert!(
-        matches!(&e, ToolError::NotNumeric { at, .. } if at == "v[0][1]"),
-        "{e:?}"
+        msg.contains("states.json: `v[0][1]` is not a number"),
+        "{msg}"
     );
-    assert!(msg.contains("v[0][1]` is not a number"), "{msg}");
+    let msg = fails("malformed_json", None, Some(r#"{"q": [[0, 0]"#));
+    assert!(msg.contains("states.json: invalid JSON"), "{msg}");
 
-    let (e, _) = fails(
-        "not_a_list",
-        None,
-        Some(r#"{"q": 3, "v": [], "a": [], "tau2": []}"#),
-    );
-    assert!(
-        matches!(&e, ToolError::NotAList { at, .. } if at == "q"),
-        "{e:?}"
-    );
-
-    let (e, _) = fails(
-        "row_count",
-        None,
-        Some(r#"{"q": [[0, 0], [1, 1]], "v": [[0, 0]], "a": [[0, 0]], "tau2": [[0, 0]]}"#),
-    );
-    assert!(
-        matches!(
-            e,
-            ToolError::RowCountMismatch {
-                field: "v",
-                expected: 2,
-                found: 1,
-                ..
-            }
-        ),
-        "{e:?}"
-    );
-
-    let (e, _) = fails(
-        "gravity_width",
-        None,
-        Some(&format!(r#"{{{ok_rows}, "gravity": [0, -9.8]}}"#)),
-    );
-    assert!(
-        matches!(&e, ToolError::WrongWidth { at, expected: 3, found: 2, .. } if at == "gravity"),
-        "{e:?}"
-    );
-
-    let (e, msg) = fails("malformed_json", None, Some(r#"{"q": [[0, 0]"#));
-    assert!(matches!(e, ToolError::StatesJson { .. }), "{e:?}");
-    assert!(msg.contains("invalid JSON"), "{msg}");
-
-    let (e, _) = fails("top_level_list", None, Some("[1, 2]"));
-    assert!(matches!(e, ToolError::StatesJson { .. }), "{e:?}");
-
-    // A negative armature is refused by the model.
-    let (e, _) = fails(
+    // A negative armature is refused by the model, naming the robot file.
+    let ok_rows = r#""q": [[0.1, 0.2]], "v": [[0, 0]], "a": [[0, 0]], "tau2": [[0, 0]]"#;
+    let msg = fails(
         "negative_armature",
         None,
         Some(&format!(r#"{{{ok_rows}, "armature": [-1, 0]}}"#)),
     );
     assert!(
-        matches!(
-            e,
-            ToolError::Model {
-                source: DynamicsError::NegativeJointParameter { .. },
-                ..
-            }
-        ),
-        "{e:?}"
+        msg.contains("twolink_pointmass.urdf") && msg.contains("armature"),
+        "{msg}"
     );
 }
 
+/// The parser's typed errors, case by case.
 #[test]
-fn bad_command_lines_and_unwritable_output() {
-    assert_eq!(run(["--help"]).unwrap(), Outcome::Help);
+fn states_parser_errors() {
+    let ok_rows = r#""q": [[0.1, 0.2]], "v": [[0, 0]], "a": [[0, 0]], "tau2": [[0, 0]]"#;
+    let err = |text: &str| parse_states(text, 2).unwrap_err();
+    assert_eq!(
+        parse_states(&format!("{{{ok_rows}}}"), 6).unwrap_err(),
+        StatesError::WrongWidth {
+            at: "q[0]".into(),
+            expected: 6,
+            found: 2
+        }
+    );
+    assert_eq!(
+        err(r#"{"q": [[0, 0]], "v": [[0, 0]], "tau2": [[0, 0]]}"#),
+        StatesError::MissingField("a")
+    );
+    let e = err(r#"{"q": [[0, 0]], "v": [[0, "fast"]], "a": [[0, 0]], "tau2": [[0, 0]]}"#);
+    assert_eq!(e, StatesError::NotNumeric("v[0][1]".into()));
+    assert_eq!(e.to_string(), "`v[0][1]` is not a number");
+    assert_eq!(
+        err(r#"{"q": 3, "v": [], "a": [], "tau2": []}"#),
+        StatesError::NotAList("q".into())
+    );
+    assert_eq!(
+        err(r#"{"q": [[0, 0], [1, 1]], "v": [[0, 0]], "a": [[0, 0]], "tau2": [[0, 0]]}"#),
+        StatesError::RowCountMismatch {
+            field: "v",
+            expected: 2,
+            found: 1
+        }
+    );
+    assert_eq!(
+        err(&format!(r#"{{{ok_rows}, "gravity": [0, -9.8]}}"#)),
+        StatesError::WrongWidth {
+            at: "gravity".into(),
+            expected: 3,
+            found: 2
+        }
+    );
+    assert_eq!(
+        err(&format!(
+            r#"{{{ok_rows}, "model": {{"armature": [1, 2, 3]}}}}"#
+        )),
+        StatesError::WrongWidth {
+            at: "model.armature".into(),
+            expected: 2,
+            found: 3
+        }
+    );
+    assert!(matches!(err(r#"{"q": [[0, 0]"#), StatesError::Json(_)));
+    assert_eq!(err("[1, 2]"), StatesError::NotAnObject);
+    assert_eq!(
+        parse_states("{}", 0).unwrap_err(),
+        StatesError::Dof { dof: 0 }
+    );
+
+    // The `model` fallback, and the top level's precedence over it.
+    let s = parse_states(
+        &format!(
+            r#"{{{ok_rows}, "armature": [2, 0.5],
+                "model": {{"gravity_linear": [0, -9.8, 0], "armature": [5, 5]}}}}"#
+        ),
+        2,
+    )
+    .unwrap();
+    assert_eq!(s.gravity, Some([0.0, -9.8, 0.0]));
+    assert_eq!(s.armature, Some(vec![2.0, 0.5]));
+    assert_eq!(s.q, [[0.1, 0.2]]);
+    assert!(s.results.is_empty());
+}
+
+#[test]
+fn bad_command_lines_exit_2() {
+    let help = bin().args(["dynamics", "--help"]).output().unwrap();
+    assert_eq!(help.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&help.stdout).contains("--states"));
     for args in [
         vec![
             "--urdf",
@@ -412,35 +423,43 @@ fn bad_command_lines_and_unwritable_output() {
         vec!["--urdf", "a", "--urdf", "b", "--states", "c", "--out", "d"],
         vec!["--robot", "robots/ur5.urdf"],
     ] {
-        let e = run(&args).unwrap_err();
-        assert!(matches!(e, ToolError::Usage(_)), "{args:?}: {e:?}");
-        assert!(e.to_string().contains("usage: dynamics"), "{e}");
+        let o = bin().arg("dynamics").args(&args).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(
+            err.contains("slidemode dynamics") || err.contains("try '--help'"),
+            "{err}"
+        );
     }
-    // An output directory that does not exist: a write error, nothing created.
-    let dir = scratch_dir("unwritable");
+}
+
+/// An output directory that does not exist: exit 1, nothing created.
+#[test]
+fn unwritable_output() {
+    let dir = scratch("dyn-unwritable");
     let out = dir.join("missing").join("out.json");
-    let e = run_tool(
+    let o = run_tool(
         &urdf_path("twolink_armature"),
         &json_path("twolink_armature"),
         &out,
-    )
-    .unwrap_err();
-    assert!(matches!(e, ToolError::Write { .. }), "{e:?}");
+    );
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("out.json"));
     assert!(entries(&dir).is_empty());
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 /// `--name=value` works as well as `--name value`.
 #[test]
 fn equals_form_of_the_flags() {
-    let dir = scratch_dir("equals");
+    let dir = scratch("dyn-equals");
     let out = dir.join("o.json");
-    let args = [
-        format!("--urdf={}", urdf_path("twolink_rigid").display()),
-        format!("--states={}", json_path("twolink_rigid").display()),
-        format!("--out={}", out.display()),
-    ];
-    assert!(matches!(run(&args).unwrap(), Outcome::Wrote(_)));
+    let o = bin()
+        .arg("dynamics")
+        .arg(format!("--urdf={}", urdf_path("twolink_rigid").display()))
+        .arg(format!("--states={}", json_path("twolink_rigid").display()))
+        .arg(format!("--out={}", out.display()))
+        .output()
+        .unwrap();
+    assert!(o.status.success());
     assert!(out.exists());
-    std::fs::remove_dir_all(&dir).unwrap();
 }

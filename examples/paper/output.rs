@@ -134,3 +134,39 @@ pub fn write_file(dir: &Path, name: &str, bytes: &[u8]) -> Result<PathBuf, IoErr
     fs::write(&path, bytes).map_err(|e| IoError::new("write", &path, e))?;
     Ok(path)
 }
+
+/// Writes the file `target` with what `fill` writes, completely or not at all.
+///
+/// `fill` writes (buffered) into a temporary file beside `target`; when it succeeds the
+/// file is flushed, synced and renamed over `target` (atomic on one file system). When
+/// `fill` or a write fails, the temporary file is removed and `target` is left as it was.
+#[allow(dead_code)] // `slidemode dynamics`'s; the examples write directories only
+pub fn write_file_atomically<E: From<IoError>>(
+    target: &Path,
+    fill: impl FnOnce(&mut dyn io::Write) -> Result<(), E>,
+) -> Result<(), E> {
+    let name = target
+        .file_name()
+        .ok_or_else(|| IoError::other("use", target, "the output path has no file name"))?
+        .to_string_lossy()
+        .into_owned();
+    let parent = match target.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let tmp = parent.join(format!(".{name}.tmp-{}", std::process::id()));
+    let file = fs::File::create(&tmp).map_err(|e| IoError::new("create", &tmp, e))?;
+    let mut w = io::BufWriter::new(file);
+    let result = fill(&mut w).and_then(|()| {
+        let file = w
+            .into_inner()
+            .map_err(|e| IoError::new("write", &tmp, e.into_error()))?;
+        file.sync_all().map_err(|e| IoError::new("sync", &tmp, e))?;
+        drop(file);
+        fs::rename(&tmp, target).map_err(|e| E::from(IoError::new("rename", &tmp, e)))
+    });
+    if result.is_err() {
+        let _ = fs::remove_file(&tmp);
+    }
+    result
+}

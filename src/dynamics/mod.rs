@@ -61,8 +61,6 @@ mod urdf_error;
 pub use urdf::{expect_dof, load_urdf_file, load_urdf_str};
 #[cfg(feature = "urdf")]
 pub use urdf_error::UrdfError;
-#[cfg(feature = "urdf")]
-pub mod tool;
 
 pub use aba::aba;
 #[cfg(feature = "std")]

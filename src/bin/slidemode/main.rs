@@ -2,7 +2,8 @@
 //! cluster's job array), merge the shards, and reproduce the article.
 //!
 //! Exit codes: 0 success; 2 a bad command line or scenario file (nothing written);
-//! 1 a failure after the input was accepted (a simulation or a write).
+//! 1 a failure after the input was accepted (a simulation or a write), and any error
+//! of `dynamics` past its command line (a bad robot or states file, a write).
 
 // The article's reproduction, the same modules as `examples/paper`.
 #[allow(dead_code)]
@@ -30,12 +31,14 @@ mod run;
 #[path = "../../../examples/paper/table.rs"]
 mod table;
 
+mod dynamics_cmd;
 mod merge;
 mod plot;
 mod rng;
 mod run_cmd;
 mod scenario;
 mod source;
+mod states;
 mod sweep;
 
 use clap::{Parser, Subcommand};
@@ -105,6 +108,21 @@ enum Command {
         /// RK4 step (s), at least 1e-5.
         #[arg(long, default_value_t = 1e-4)]
         dt: f64,
+    },
+    /// Rigid-body dynamics of a URDF robot at a list of states: tau = RNEA(q, v, a),
+    /// M = CRBA(q), nle, g, ddq = ABA(q, v, tau2), C, the last joint's placement and
+    /// Jacobians, M^-1 and the RNEA/ABA derivatives, written as JSON (nothing on error).
+    Dynamics {
+        /// The robot file.
+        #[arg(long)]
+        urdf: PathBuf,
+        /// A JSON object with lists of rows q, v, a, tau2 (optional gravity [x, y, z],
+        /// armature [n]; a Pinocchio reference data file works as is).
+        #[arg(long)]
+        states: PathBuf,
+        /// The output file.
+        #[arg(long)]
+        out: PathBuf,
     },
 }
 
@@ -246,6 +264,10 @@ fn dispatch(command: Command) -> Result<(), Failure> {
                 summary.out.display(),
                 summary.files.join(", ")
             ));
+        }
+        Command::Dynamics { urdf, states, out } => {
+            let summary = dynamics_cmd::run(&urdf, &states, &out).map_err(failed)?;
+            say(&format!("{summary}\n"));
         }
     }
     Ok(())
