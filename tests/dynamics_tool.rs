@@ -444,7 +444,11 @@ fn unwritable_output() {
         &out,
     );
     assert_eq!(o.status.code(), Some(1));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("out.json"));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("cannot open the output directory") && err.contains("missing"),
+        "{err}"
+    );
     assert!(entries(&dir).is_empty());
 }
 

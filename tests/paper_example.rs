@@ -88,6 +88,8 @@ fn command_line() {
 enum TestError {
     #[error(transparent)]
     Io(#[from] output::IoError),
+    #[error(transparent)]
+    Output(#[from] output::OutputError),
     #[error("fill failed on purpose")]
     Planned,
 }
@@ -107,14 +109,24 @@ fn output_directory_is_complete_or_absent() {
     let target = root.join("out");
 
     // Fresh target: created with the files, nothing else left beside it.
-    output::write_dir_atomically(&target, "results.json", fill_ok(&["results.json", "a.csv"]))
-        .unwrap();
+    output::write_dir_atomically(
+        &target,
+        "results.json",
+        &[],
+        fill_ok(&["results.json", "a.csv"]),
+    )
+    .unwrap();
     assert_eq!(entries(&target), ["a.csv", "results.json"]);
     assert_eq!(entries(&root), ["out"]);
 
     // An earlier output is replaced whole: its extra file disappears.
-    output::write_dir_atomically(&target, "results.json", fill_ok(&["results.json", "b.csv"]))
-        .unwrap();
+    output::write_dir_atomically(
+        &target,
+        "results.json",
+        &[],
+        fill_ok(&["results.json", "b.csv"]),
+    )
+    .unwrap();
     assert_eq!(entries(&target), ["b.csv", "results.json"]);
     assert_eq!(entries(&root), ["out"]);
 
@@ -123,7 +135,7 @@ fn output_directory_is_complete_or_absent() {
         output::write_file(dir, "results.json", b"partial")?;
         Err(TestError::Planned)
     };
-    let e = output::write_dir_atomically(&target, "results.json", fail).unwrap_err();
+    let e = output::write_dir_atomically(&target, "results.json", &[], fail).unwrap_err();
     assert!(matches!(e, TestError::Planned));
     assert_eq!(entries(&target), ["b.csv", "results.json"]);
     assert_eq!(
@@ -134,7 +146,7 @@ fn output_directory_is_complete_or_absent() {
 
     // A failing fill with no earlier output creates nothing.
     let fresh = root.join("fresh");
-    let e = output::write_dir_atomically(&fresh, "results.json", fail).unwrap_err();
+    let e = output::write_dir_atomically(&fresh, "results.json", &[], fail).unwrap_err();
     assert!(matches!(e, TestError::Planned));
     assert_eq!(entries(&root), ["out"]);
 
@@ -142,7 +154,7 @@ fn output_directory_is_complete_or_absent() {
     let foreign = root.join("foreign");
     fs::create_dir(&foreign).unwrap();
     fs::write(foreign.join("thesis.tex"), b"precious").unwrap();
-    let e = output::write_dir_atomically(&foreign, "results.json", fill_ok(&["results.json"]))
+    let e = output::write_dir_atomically(&foreign, "results.json", &[], fill_ok(&["results.json"]))
         .unwrap_err();
     assert!(e.to_string().contains("not an earlier output"), "{e}");
     assert_eq!(entries(&foreign), ["thesis.tex"]);
@@ -150,7 +162,7 @@ fn output_directory_is_complete_or_absent() {
     // A regular file in the way is refused, untouched.
     let file = root.join("file");
     fs::write(&file, b"data").unwrap();
-    let e = output::write_dir_atomically(&file, "results.json", fill_ok(&["results.json"]))
+    let e = output::write_dir_atomically(&file, "results.json", &[], fill_ok(&["results.json"]))
         .unwrap_err();
     assert!(e.to_string().contains("not a directory"), "{e}");
     assert_eq!(fs::read(&file).unwrap(), b"data");
@@ -159,7 +171,7 @@ fn output_directory_is_complete_or_absent() {
     // An empty directory counts as replaceable.
     let empty = root.join("empty");
     fs::create_dir(&empty).unwrap();
-    output::write_dir_atomically(&empty, "results.json", fill_ok(&["results.json"])).unwrap();
+    output::write_dir_atomically(&empty, "results.json", &[], fill_ok(&["results.json"])).unwrap();
     assert_eq!(entries(&empty), ["results.json"]);
 }
 

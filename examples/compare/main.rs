@@ -57,13 +57,18 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         "verdicts": verdicts,
     }))?;
     let svgs = plots::all(&paper, &panda)?;
-    output::write_dir_atomically(&out, "results.json", |dir| -> Result<(), output::IoError> {
-        output::write_file(dir, "results.json", json.as_bytes())?;
-        for (name, svg) in &svgs {
-            output::write_file(dir, name, svg.as_bytes())?;
-        }
-        Ok(())
-    })?;
+    output::write_dir_atomically(
+        &out,
+        "results.json",
+        &[],
+        |dir| -> Result<(), output::OutputError> {
+            output::write_file(dir, "results.json", json.as_bytes())?;
+            for (name, svg) in &svgs {
+                output::write_file(dir, name, svg.as_bytes())?;
+            }
+            Ok(())
+        },
+    )?;
     println!(
         "Wrote results.json and {} plots to {}",
         svgs.len(),

@@ -1,7 +1,7 @@
 //! The whole job: simulate, compare with the article, write the output directory.
 
 use crate::cli::Args;
-use crate::output::{IoError, check_replaceable, write_dir_atomically, write_file};
+use crate::output::{IoError, OutputError, check_replaceable, write_dir_atomically, write_file};
 use crate::plots::PlotError;
 use crate::run::{RunError, run_all, sim_config};
 use crate::{csv, plots, results, table};
@@ -30,6 +30,9 @@ pub enum AppError {
     /// A file could not be written.
     #[error(transparent)]
     Io(#[from] IoError),
+    /// The output directory was refused or could not be replaced.
+    #[error(transparent)]
+    Output(#[from] OutputError),
     /// A figure could not be drawn.
     #[error(transparent)]
     Plot(#[from] PlotError),
@@ -51,7 +54,7 @@ pub struct Summary {
 /// Runs the job with `args`; the output directory is complete or untouched.
 pub fn run(args: &Args) -> Result<Summary, AppError> {
     // Fail before the simulations if the output directory cannot be replaced.
-    check_replaceable(&args.out, MARKER)?;
+    check_replaceable(&args.out, MARKER, &[])?;
     let sc = PaperScenario::<f64>::paper();
     let cfg = sim_config(&sc, args.dt)?;
     let runs = run_all(&sc, &cfg)?;
@@ -86,24 +89,29 @@ pub fn run(args: &Args) -> Result<Summary, AppError> {
     };
     let json = serde_json::to_string_pretty(&results::build(config, &runs, &rankings, k1_final))?;
     let mut files = Vec::new();
-    write_dir_atomically(&args.out, MARKER, |dir: &Path| -> Result<(), AppError> {
-        let mut put = |name: String, bytes: &[u8]| -> Result<(), AppError> {
-            write_file(dir, &name, bytes)?;
-            files.push(name);
+    write_dir_atomically(
+        &args.out,
+        MARKER,
+        &[],
+        |dir: &Path| -> Result<(), AppError> {
+            let mut put = |name: String, bytes: &[u8]| -> Result<(), AppError> {
+                write_file(dir, &name, bytes)?;
+                files.push(name);
+                Ok(())
+            };
+            put(MARKER.into(), json.as_bytes())?;
+            put("tables.txt".into(), report.as_bytes())?;
+            let stride = csv::stride(args.dt, CSV_INTERVAL);
+            for run in &runs.runs {
+                put(
+                    format!("{}.csv", run.method.key()),
+                    csv::render(&run.trajectory, stride).as_bytes(),
+                )?;
+            }
+            files.extend(plots::write_all(dir, &runs)?);
             Ok(())
-        };
-        put(MARKER.into(), json.as_bytes())?;
-        put("tables.txt".into(), report.as_bytes())?;
-        let stride = csv::stride(args.dt, CSV_INTERVAL);
-        for run in &runs.runs {
-            put(
-                format!("{}.csv", run.method.key()),
-                csv::render(&run.trajectory, stride).as_bytes(),
-            )?;
-        }
-        files.extend(plots::write_all(dir, &runs)?);
-        Ok(())
-    })?;
+        },
+    )?;
     Ok(Summary {
         report,
         out: args.out.clone(),

@@ -18,7 +18,7 @@
 //! When the states file also holds results (as a reference data file does), the summary
 //! reports the largest relative difference |x − y| / max(1, |y|) of each.
 
-use crate::output::{IoError, write_file_atomically};
+use crate::output::{IoError, OutputError, check_file_target, write_file_atomically};
 use crate::states::{MAX_DOF, MAX_INPUT_BYTES, RESULTS, States, StatesError, parse_states};
 use serde_json::{Value, json};
 use slidemode::dynamics::{
@@ -98,6 +98,9 @@ pub enum DynamicsToolError {
     /// The output could not be written (nothing is left behind).
     #[error(transparent)]
     Write(#[from] IoError),
+    /// The output path is refused (an input, a symbolic link, a device, read-only, …).
+    #[error(transparent)]
+    Output(#[from] OutputError),
 }
 
 /// A report of one run.
@@ -173,6 +176,8 @@ pub fn run(urdf: &Path, states_path: &Path, out: &Path) -> Result<Summary, Dynam
             source,
         })
     };
+    let inputs = [urdf, states_path];
+    check_file_target(out, &inputs)?;
     let xml = read(urdf, &urdf_file, MAX_URDF_BYTES)?;
     let mut desc = load_urdf_str(&xml, &urdf_file)?;
     drop(xml);
@@ -214,33 +219,37 @@ pub fn run(urdf: &Path, states_path: &Path, out: &Path) -> Result<Summary, Dynam
                         tau = rnea(q, v, a), ddq = aba(q, v, tau2), C v = nle - g, dM/dt = C + C^T",
     });
     let mut comparisons = Vec::new();
-    write_file_atomically(out, |w: &mut dyn Write| -> Result<(), DynamicsToolError> {
-        let io = |e: std::io::Error| IoError::new("write", out, e);
-        let js = |e: serde_json::Error| IoError::new("write", out, e.into());
-        write!(w, "{{\"meta\":").map_err(io)?;
-        serde_json::to_writer(&mut *w, &meta).map_err(js)?;
-        write!(w, ",\"model\":").map_err(io)?;
-        serde_json::to_writer(&mut *w, &model_json(&desc)).map_err(js)?;
-        for (name, rows) in [
-            ("q", &states.q),
-            ("v", &states.v),
-            ("a", &states.a),
-            ("tau2", &states.tau2),
-        ] {
-            write!(w, ",\"{name}\":").map_err(io)?;
-            serde_json::to_writer(&mut *w, rows).map_err(js)?;
-        }
-        let mut ev = Evaluator::new(&model, &states, &file);
-        for (k, &(field, _)) in RESULTS.iter().enumerate() {
-            write!(w, ",\"{field}\":").map_err(io)?;
-            let max_err = ev.field(k, w, out)?;
-            if states.results.iter().any(|(f, _)| *f == field) {
-                comparisons.push((field, max_err));
+    write_file_atomically(
+        out,
+        &inputs,
+        |w: &mut dyn Write| -> Result<(), DynamicsToolError> {
+            let io = |e: std::io::Error| IoError::new("write", out, e);
+            let js = |e: serde_json::Error| IoError::new("write", out, e.into());
+            write!(w, "{{\"meta\":").map_err(io)?;
+            serde_json::to_writer(&mut *w, &meta).map_err(js)?;
+            write!(w, ",\"model\":").map_err(io)?;
+            serde_json::to_writer(&mut *w, &model_json(&desc)).map_err(js)?;
+            for (name, rows) in [
+                ("q", &states.q),
+                ("v", &states.v),
+                ("a", &states.a),
+                ("tau2", &states.tau2),
+            ] {
+                write!(w, ",\"{name}\":").map_err(io)?;
+                serde_json::to_writer(&mut *w, rows).map_err(js)?;
             }
-        }
-        w.write_all(b"}").map_err(io)?;
-        Ok(())
-    })?;
+            let mut ev = Evaluator::new(&model, &states, &file);
+            for (k, &(field, _)) in RESULTS.iter().enumerate() {
+                write!(w, ",\"{field}\":").map_err(io)?;
+                let max_err = ev.field(k, w, out)?;
+                if states.results.iter().any(|(f, _)| *f == field) {
+                    comparisons.push((field, max_err));
+                }
+            }
+            w.write_all(b"}").map_err(io)?;
+            Ok(())
+        },
+    )?;
     Ok(Summary {
         robot: desc.name,
         dof: n,

@@ -1,7 +1,7 @@
 //! `slidemode merge`: shard outputs into one summary (statistics per metric, failure rate,
 //! worst samples with the command that reruns each), plus histograms.
 
-use crate::output::{IoError, check_replaceable, write_dir_atomically, write_file};
+use crate::output::{IoError, OutputError, check_replaceable, write_dir_atomically, write_file};
 use crate::plot::{self, PlotError};
 use crate::sweep::{Manifest, SweepError, read_lines};
 use serde::Serialize;
@@ -31,6 +31,9 @@ pub enum MergeError {
     /// Writing failed.
     #[error(transparent)]
     Io(#[from] IoError),
+    /// The output directory was refused or could not be replaced.
+    #[error(transparent)]
+    Output(#[from] OutputError),
     /// A histogram failed.
     #[error(transparent)]
     Plot(#[from] PlotError),
@@ -136,7 +139,8 @@ fn flatten(m: &Value) -> Vec<(String, Option<f64>)> {
 
 /// Merges the shard files of `dirs` into `out`; returns the printed summary.
 pub fn merge(dirs: &[PathBuf], out: &Path, worst_by: &str) -> Result<String, MergeError> {
-    check_replaceable(out, MARKER)?;
+    let inputs: Vec<&Path> = dirs.iter().map(PathBuf::as_path).collect();
+    check_replaceable(out, MARKER, &inputs)?;
     let mut manifest: Option<Manifest> = None;
     let mut lines: BTreeMap<u64, (Value, String)> = BTreeMap::new();
     for dir in dirs {
@@ -285,15 +289,20 @@ pub fn merge(dirs: &[PathBuf], out: &Path, worst_by: &str) -> Result<String, Mer
             .map(|svg| (format!("hist-{k}.svg"), svg))
         })
         .collect::<Result<_, _>>()?;
-    write_dir_atomically(out, MARKER, |dir: &Path| -> Result<(), MergeError> {
-        write_file(dir, MARKER, json.as_bytes())?;
-        write_file(dir, "summary.txt", text.as_bytes())?;
-        write_file(dir, "samples.jsonl", all.as_bytes())?;
-        for (n, svg) in &figs {
-            write_file(dir, n, svg.as_bytes())?;
-        }
-        Ok(())
-    })?;
+    write_dir_atomically(
+        out,
+        MARKER,
+        &inputs,
+        |dir: &Path| -> Result<(), MergeError> {
+            write_file(dir, MARKER, json.as_bytes())?;
+            write_file(dir, "summary.txt", text.as_bytes())?;
+            write_file(dir, "samples.jsonl", all.as_bytes())?;
+            for (n, svg) in &figs {
+                write_file(dir, n, svg.as_bytes())?;
+            }
+            Ok(())
+        },
+    )?;
     Ok(text)
 }
 

@@ -1,6 +1,6 @@
 //! `slidemode run`: one scenario, its metrics table, results.json, CSV and SVG plots.
 
-use crate::output::{IoError, check_replaceable, write_dir_atomically, write_file};
+use crate::output::{IoError, OutputError, check_replaceable, write_dir_atomically, write_file};
 use crate::plot::{self, PlotError, Series};
 use crate::scenario::{BUILTIN_SIGNALS, Built, BuiltN};
 use serde::Serialize;
@@ -28,6 +28,9 @@ pub enum RunError {
     /// A file could not be written.
     #[error(transparent)]
     Io(#[from] IoError),
+    /// The output directory was refused or could not be replaced.
+    #[error(transparent)]
+    Output(#[from] OutputError),
     /// A figure failed.
     #[error(transparent)]
     Plot(#[from] PlotError),
@@ -139,7 +142,9 @@ fn run_n<M: RobotModel<f64, N>, const N: usize>(
     file: &Path,
     out: &Path,
 ) -> Result<String, RunError> {
-    check_replaceable(out, MARKER)?;
+    let mut inputs = vec![file];
+    inputs.extend(b.robot_file.as_deref());
+    check_replaceable(out, MARKER, &inputs)?;
     let (traj, m) = simulate(b).map_err(|e| RunError::Sim(e.to_string()))?;
     let names: Vec<String> = traj.signal_names().map(String::from).collect();
     for c in &b.output.csv {
@@ -178,7 +183,7 @@ fn run_n<M: RobotModel<f64, N>, const N: usize>(
         files: files.clone(),
     };
     let json = serde_json::to_string_pretty(&results)?;
-    write_dir_atomically(out, MARKER, |dir: &Path| -> Result<(), RunError> {
+    write_dir_atomically(out, MARKER, &inputs, |dir: &Path| -> Result<(), RunError> {
         write_file(dir, MARKER, json.as_bytes())?;
         write_file(dir, "metrics.txt", report.as_bytes())?;
         write_file(dir, csv_name, csv_text.as_bytes())?;

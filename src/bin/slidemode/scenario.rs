@@ -471,6 +471,8 @@ pub struct BuiltN<M, const N: usize> {
     pub output: OutputSpec,
     /// The interpretation choices of the article's arm (`None` for a URDF robot).
     pub reading: Option<PaperReading<f64>>,
+    /// The robot file the scenario read (an input no output may replace).
+    pub robot_file: Option<std::path::PathBuf>,
 }
 
 /// A built scenario of any supported robot: the run-time DOF dispatched to const-N code.
@@ -602,21 +604,30 @@ fn build_checked(tree: &Value, default_name: &str, base: &Path) -> Result<Built,
                     default_name,
                     None,
                 )
-                .map(|b| Built::Urdf2(Box::new(b))),
+                .map(|mut b| {
+                    b.robot_file = Some(path.clone());
+                    Built::Urdf2(Box::new(b))
+                }),
                 6 => build_n(
                     &spec,
                     SerialChain::from_description(&desc).map_err(chain_err)?,
                     default_name,
                     None,
                 )
-                .map(|b| Built::Urdf6(Box::new(b))),
+                .map(|mut b| {
+                    b.robot_file = Some(path.clone());
+                    Built::Urdf6(Box::new(b))
+                }),
                 7 => build_n(
                     &spec,
                     SerialChain::from_description(&desc).map_err(chain_err)?,
                     default_name,
                     None,
                 )
-                .map(|b| Built::Urdf7(Box::new(b))),
+                .map(|mut b| {
+                    b.robot_file = Some(path.clone());
+                    Built::Urdf7(Box::new(b))
+                }),
                 n => Err(TreeError::at(
                     at("robot.joints"),
                     format!("{n} DOF: scenario files support URDF robots of {URDF_DOFS:?} DOF"),
@@ -680,6 +691,7 @@ where
         integrator,
         output: spec.output.clone(),
         reading,
+        robot_file: None,
     })
 }
 

@@ -7,6 +7,7 @@
 //! (file, seed, i) alone, so any shard computes any sample and the lines do not depend on
 //! the sharding or the thread count.
 
+use crate::output::{OutputError, check_file_target, write_file_atomically};
 use crate::rng::SplitMix;
 use crate::scenario::{Built, build};
 use crate::source::{KeyPath, Source, TreeError, from_tree, get, set};
@@ -350,6 +351,9 @@ pub enum SweepError {
         /// The error.
         source: std::io::Error,
     },
+    /// An output file is refused (an input, a symbolic link, a device, read-only, …).
+    #[error(transparent)]
+    Output(#[from] OutputError),
     /// A line of the file to resume is not one of this sweep's.
     #[error("{path}:{line}: not a sample line of this sweep ({message})")]
     Corrupt {
@@ -461,6 +465,9 @@ pub fn sweep(
         shards: shard.count,
     };
     let manifest_path = out.join(format!("shard-{}-of-{}.json", shard.index, shard.count));
+    let inputs = [plan.source.path.as_path()];
+    check_file_target(&file, &inputs)?;
+    check_file_target(&manifest_path, &inputs)?;
     let done = if file.exists() {
         if !resume {
             return Err(SweepError::Exists(file));
@@ -470,7 +477,9 @@ pub fn sweep(
         BTreeSet::new()
     };
     let json = serde_json::to_string_pretty(&manifest).unwrap_or_default();
-    std::fs::write(&manifest_path, json).map_err(io(&manifest_path))?;
+    write_file_atomically(&manifest_path, &inputs, |w| -> Result<(), SweepError> {
+        w.write_all(json.as_bytes()).map_err(io(&manifest_path))
+    })?;
     let writer = OpenOptions::new()
         .create(true)
         .append(true)
