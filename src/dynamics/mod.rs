@@ -73,8 +73,6 @@ pub use urdf::{expect_dof, load_urdf_file, load_urdf_str};
 pub use urdf_bounds::{MAX_URDF_BYTES, MAX_URDF_DEPTH, MAX_URDF_ELEMENTS};
 #[cfg(feature = "urdf")]
 pub use urdf_error::UrdfError;
-#[cfg(feature = "urdf")]
-pub mod tool;
 
 pub use aba::aba;
 #[cfg(feature = "std")]
