@@ -293,3 +293,20 @@ fn end_to_end_at_a_coarse_step() {
     assert_eq!(fs::read(out.join("results.json")).unwrap(), before);
     assert_eq!(entries(&root), ["paper"]);
 }
+
+/// The probe's `--dt 1e11`: a step 10¹¹ times the horizon rounds to zero steps; it used
+/// to exit 0 with 16 files of zeros. Now refused before any run, nothing written.
+#[test]
+fn a_step_that_would_take_zero_steps_is_refused_and_writes_nothing() {
+    let root = scratch("zero_steps");
+    let out = root.join("paper");
+    let err = app::run(&cli::Args {
+        out: out.clone(),
+        dt: 1e11,
+    })
+    .err()
+    .expect("--dt 1e11 was accepted");
+    assert!(err.to_string().contains("t_final / step"), "{err}");
+    assert!(!out.exists());
+    assert!(entries(&root).is_empty());
+}
