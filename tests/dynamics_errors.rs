@@ -73,7 +73,7 @@ fn parent_must_be_an_earlier_body() {
 fn a_tree_is_accepted() {
     let mut d = valid();
     d.bodies[2].parent = Some(0);
-    assert_eq!(build(&d).unwrap().parent(2), Some(0));
+    assert_eq!(build(&d).unwrap().parent(2), Ok(Some(0)));
 }
 
 #[test]

@@ -84,7 +84,7 @@ fn random_tree(rng: &mut Rng) -> ChainDescription {
 fn tree_with_prismatic_and_unaligned_joints_is_consistent() {
     let mut rng = Rng(11);
     let chain = SerialChain::<f64, N>::from_description(&random_tree(&mut rng)).unwrap();
-    assert_eq!(chain.joint_type(2), JointType::Prismatic);
+    assert_eq!(chain.joint_type(2), Ok(JointType::Prismatic));
     let h = 1e-6;
     let (mut algebra, mut inverse, mut passivity, mut christoffel, mut gradient) =
         (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64);

@@ -207,7 +207,11 @@ fn chain_parameters_are_the_articles() {
         *chain.gravity_vector(),
         nalgebra::Vector3::new(0.0, -9.8, 0.0)
     );
-    assert_eq!((chain.parent(0), chain.parent(1)), (None, Some(0)));
+    assert_eq!((chain.parent(0), chain.parent(1)), (Ok(None), Ok(Some(0))));
+    assert_eq!(
+        chain.parent(2),
+        Err(slidemode::dynamics::DynamicsError::JointOutOfRange { index: 2, dof: 2 })
+    );
     assert_eq!(chain.damping(), Vector2::zeros());
     assert_eq!(chain.coulomb_friction(), Vector2::zeros());
 }

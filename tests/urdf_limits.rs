@@ -30,6 +30,11 @@ fn panda_limits_are_loaded() {
     assert_eq!(chain.effort_limits()[6], 12.0);
     let dynamic = DynamicChain::<f64>::from_description(&desc).unwrap();
     assert_eq!(dynamic.limits(3), chain.limits(3));
+    assert!(chain.limits(3).is_ok());
+    assert_eq!(
+        dynamic.limits(7),
+        Err(slidemode::dynamics::DynamicsError::JointOutOfRange { index: 7, dof: 7 })
+    );
 }
 
 #[test]

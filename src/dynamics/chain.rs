@@ -326,20 +326,35 @@ impl<T: Real, S: Storage> Chain<T, S> {
         &self.gravity
     }
 
-    /// The parent of body `i` (`None`: the ground). Panics if `i >= dof()`.
-    pub fn parent(&self, i: usize) -> Option<usize> {
-        self.bodies()[i].parent
+    fn body(&self, i: usize) -> Result<&Body<T>, DynamicsError> {
+        self.bodies().get(i).ok_or(DynamicsError::JointOutOfRange {
+            index: i,
+            dof: self.dof(),
+        })
     }
 
-    /// The type of joint `i`. Panics if `i >= dof()`.
-    pub fn joint_type(&self, i: usize) -> JointType {
-        self.bodies()[i].joint
+    /// The parent of body `i` (`None`: the ground).
+    ///
+    /// # Errors
+    /// [`DynamicsError::JointOutOfRange`] if `i >= dof()`.
+    pub fn parent(&self, i: usize) -> Result<Option<usize>, DynamicsError> {
+        self.body(i).map(|b| b.parent)
     }
 
-    /// The limits of joint `i` (from the description, e.g. a URDF `<limit>`). Panics if
-    /// `i >= dof()`.
-    pub fn limits(&self, i: usize) -> &JointLimits {
-        &self.bodies()[i].limits
+    /// The type of joint `i`.
+    ///
+    /// # Errors
+    /// [`DynamicsError::JointOutOfRange`] if `i >= dof()`.
+    pub fn joint_type(&self, i: usize) -> Result<JointType, DynamicsError> {
+        self.body(i).map(|b| b.joint)
+    }
+
+    /// The limits of joint `i` (from the description, e.g. a URDF `<limit>`).
+    ///
+    /// # Errors
+    /// [`DynamicsError::JointOutOfRange`] if `i >= dof()`.
+    pub fn limits(&self, i: usize) -> Result<&JointLimits, DynamicsError> {
+        self.body(i).map(|b| &b.limits)
     }
 
     /// Total mass of the moving bodies (kg).
