@@ -62,6 +62,7 @@ pub mod reference;
 pub mod scalar;
 #[cfg(feature = "std")]
 pub mod scenario;
+pub mod sensors;
 #[cfg(feature = "std")]
 pub mod sim;
 pub mod state;

@@ -1,4 +1,9 @@
-//! The composed sliding-mode controller u = u_eq + u_sw of Eq. (20)–(22).
+//! The composed sliding-mode controller u = u_eq + u_sw of Eq. (20)–(22), and the same
+//! controller seen through real actuators and sensors ([`Instrumented`]).
+
+mod instrumented;
+
+pub use instrumented::Instrumented;
 
 use crate::adaptation::AdaptationLaw;
 use crate::context::{AppliedControl, Context, SignalSink};
@@ -183,6 +188,31 @@ pub trait Controller<T: Real, const N: usize> {
         x: &JointState<T, N>,
         u: &SVector<T, N>,
     ) -> Result<SVector<T, N>, ModelError>;
+
+    /// The torque that reaches the plant when the controller outputs `out` at state `c`:
+    /// the commanded `out.u`, unless actuators stand between the controller and the plant
+    /// ([`Instrumented`]). The simulator applies this torque.
+    #[inline]
+    fn torque(&self, c: &Self::State, out: &ControlOutput<T, N>) -> SVector<T, N> {
+        let _ = c;
+        out.u
+    }
+
+    /// d/dt of the controller state inside the closed loop, where the plant's true state
+    /// `x` is known too: [`state_rate`](Self::state_rate), unless part of the state is
+    /// driven by the plant itself (a sensor's delay line, [`Instrumented`]). The simulator
+    /// calls this one.
+    #[inline]
+    fn loop_state_rate(
+        &self,
+        x: &JointState<T, N>,
+        c: &Self::State,
+        out: &ControlOutput<T, N>,
+        applied: &AppliedControl<T, N>,
+    ) -> Self::State {
+        let _ = x;
+        self.state_rate(c, out, applied)
+    }
 }
 
 /// The state of a [`SlidingModeController`]: (surface, law, adaptation, observer).

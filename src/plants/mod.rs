@@ -1,9 +1,20 @@
 //! The true system the simulator integrates (Eq. 1–4): a nominal model plus an
-//! uncertainty (δM, δC, δG of Eq. 2) plus an external disturbance d(t).
+//! uncertainty (δM, δC, δG of Eq. 2) plus an external disturbance d(t); and the
+//! actuators between the controller's command and the arm ([`Actuator`]: saturation,
+//! dead zone, rate limit).
 
+mod actuator;
+mod dead_zone;
 mod disturbance;
 mod perturbed;
+mod rate_limit;
+mod saturation;
 mod two_link;
+
+pub use actuator::Actuator;
+pub use dead_zone::{ActuatorDeadZone, DeadZoneParams};
+pub use rate_limit::{RateLimitParams, TorqueRateLimit};
+pub use saturation::{SaturationParams, TorqueSaturation};
 
 pub use disturbance::{
     ConstantDisturbance, Disturbance, NoDisturbance, SinusoidFields, SinusoidalDisturbance,

@@ -158,14 +158,17 @@ impl<P, C, R> ClosedLoop<P, C, R> {
         C: Controller<T, N>,
     {
         let output = self.controller.control(t, &y.x, xd, &y.c)?;
+        let torque = self.controller.torque(&y.c, &output);
         let qdd = if self.shares_nominal {
             let ctx = &output.context;
             self.plant
-                .acceleration_with_nominal(t, &y.x, &output.u, &ctx.mass, &ctx.bias)?
+                .acceleration_with_nominal(t, &y.x, &torque, &ctx.mass, &ctx.bias)?
         } else {
-            self.plant.acceleration(t, &y.x, &output.u)?
+            self.plant.acceleration(t, &y.x, &torque)?
         };
-        let c = self.controller.state_rate(&y.c, &output, &output.applied());
+        let c = self
+            .controller
+            .loop_state_rate(&y.x, &y.c, &output, &output.applied());
         Ok(LoopEvaluation {
             derivative: LoopState {
                 x: JointState { q: y.x.qd, qd: qdd },
@@ -330,10 +333,13 @@ impl<P, C, R> ClosedLoop<P, C, R> {
                     if i % per == 0 {
                         rec.record_output(self, t0, &y, &out)?;
                     }
-                    let rate = self.controller.state_rate(&y.c, &out, &out.applied());
+                    let rate = self
+                        .controller
+                        .loop_state_rate(&y.x, &y.c, &out, &out.applied());
+                    let torque = self.controller.torque(&y.c, &out);
                     let mut f = |t, x: &JointState<T, N>| {
                         self.plant
-                            .acceleration(t, x, &out.u)
+                            .acceleration(t, x, &torque)
                             .map(|qdd| JointState { q: x.qd, qd: qdd })
                     };
                     let h = (t1 - t0) * h_sub;
@@ -383,14 +389,18 @@ impl<P, C, R> ClosedLoop<P, C, R> {
         if !finite(&out.u) {
             return Some("control");
         }
-        if let Ok(a) = self.plant.acceleration(t, &y.x, &out.u)
+        let torque = self.controller.torque(&y.c, &out);
+        if !finite(&torque) {
+            return Some("actuator torque");
+        }
+        if let Ok(a) = self.plant.acceleration(t, &y.x, &torque)
             && !finite(&a)
         {
             return Some("plant acceleration");
         }
         if !self
             .controller
-            .state_rate(&y.c, &out, &out.applied())
+            .loop_state_rate(&y.x, &y.c, &out, &out.applied())
             .is_finite()
         {
             return Some("controller state rate");
@@ -580,7 +590,7 @@ impl<T: Real, const N: usize> Recorder<T, N> {
     }
 
     /// Records (t, y) with the control `out` held there (sampled data): the plant's
-    /// acceleration under `out.u` gives the true F.
+    /// acceleration under the torque that reaches it gives the true F.
     fn record_output<P, C, R>(
         &mut self,
         cl: &ClosedLoop<P, C, R>,
@@ -595,7 +605,7 @@ impl<T: Real, const N: usize> Recorder<T, N> {
     {
         let qdd = cl
             .plant
-            .acceleration(t, &y.x, &out.u)
+            .acceleration(t, &y.x, &cl.controller.torque(&y.c, out))
             .map_err(|e| self.fail(FailureKind::Model(e), t, y))?;
         self.record(cl, t, y, out, &(qdd - out.nominal_acceleration))
     }
@@ -619,7 +629,7 @@ impl<T: Real, const N: usize> Recorder<T, N> {
             qd: y.x.qd,
             q_d: xd.q,
             qd_d: xd.qd,
-            u: out.u,
+            u: cl.controller.torque(&y.c, out),
         };
         let pushed = self.traj.push(sample, |sink| {
             cl.controller.signals(&y.c, out, sink);

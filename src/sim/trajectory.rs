@@ -21,7 +21,9 @@ pub struct Sample<T: Real, const N: usize> {
     pub q_d: SVector<T, N>,
     /// Desired velocities q̇_d.
     pub qd_d: SVector<T, N>,
-    /// Applied control u.
+    /// Applied control u: the torque that reached the plant
+    /// ([`Controller::torque`](crate::controller::Controller::torque); the commanded u
+    /// unless actuators stand between).
     pub u: SVector<T, N>,
 }
 
