@@ -1,6 +1,7 @@
 //! Torque saturation: the drive delivers at most τ_max,i on joint i.
 
 use super::Actuator;
+use crate::dynamics::SerialChain;
 use crate::error::{ParamError, validated_params};
 use crate::scalar::{Real, to_f64};
 use nalgebra::SVector;
@@ -26,8 +27,8 @@ pub struct SaturationParams<T: Real, const N: usize> {
 /// dead zone"); the standard model of a current-limited drive (as in the integrator-windup
 /// discussion of Åström & Hägglund, "Advanced PID Control", ISA 2006). Assumption: the
 /// limit is symmetric and
-/// constant (no torque–speed curve). [`from_effort_limits`](Self::from_effort_limits)
-/// takes it from a URDF's `<limit effort>`.
+/// constant (no torque–speed curve). [`from_chain`](Self::from_chain) takes it from a
+/// URDF's `<limit effort>`.
 ///
 /// The controller does not know the limit: its observer is given the commanded u (see
 /// [`Instrumented`](crate::controller::Instrumented)), so u − sat(u) appears to it as part
@@ -70,11 +71,12 @@ impl<T: Real, const N: usize> TorqueSaturation<T, N> {
         })
     }
 
-    /// From the URDF effort limits of a chain, as
-    /// [`SerialChain::effort_limits`](crate::dynamics::SerialChain::effort_limits) gives
-    /// them (+∞ where the file has none).
-    pub fn from_effort_limits(limit: SVector<T, N>) -> Result<Self, ParamError> {
-        Self::new(SaturationParams { limit })
+    /// The URDF effort limits of a chain (`<limit effort>`; +∞ on a joint without one),
+    /// as [`SerialChain::effort_limits`] gives them.
+    pub fn from_chain(chain: &SerialChain<T, N>) -> Result<Self, ParamError> {
+        Self::new(SaturationParams {
+            limit: chain.effort_limits(),
+        })
     }
 
     /// τ_max per joint.
