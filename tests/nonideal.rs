@@ -419,8 +419,8 @@ fn sampled_data_delay_and_rate_limit_are_exact_in_the_loop() {
     );
     let measured: Vec<_> = traj.signal("q_measured").unwrap().copied().collect();
     assert_eq!(measured.len(), traj.len());
-    for k in 2..traj.len() - 1 {
-        assert_close(&measured[k], &traj.samples[k - 2].q, 1e-12);
+    for (m, earlier) in measured[2..].iter().zip(&traj.samples) {
+        assert_close(m, &earlier.q, 1e-12);
     }
     assert_eq!(measured[0], traj.samples[0].q);
     assert_eq!(measured[1], traj.samples[0].q);
