@@ -19,6 +19,7 @@
 //! | super-twisting: V̇ ≤ −γV^{1/2}, reaching within 2V0^{1/2}/γ (Moreno & Osorio 2012) | [`SuperTwistingGuarantee`] | [`check_super_twisting`] |
 //! | adaptive gain in its interval (σ-modification, projection) | [`GainIntervalGuarantee`] | [`check_gain_interval`] |
 //! | Plestan et al. (2010): min(K(0), μ) ≤ K ≤ bound | — | [`check_plestan_gain`] |
+//! | anti-windup: under input saturation the closed loop's gain stays in [K_min, K_max] | — | [`check_saturated_gain`] |
 //! | surfaces: e2 = v(e1) lies on s = 0; ṡ = Γë1 + ψ; on s = 0, e1 reaches 0 (or the band) by the claimed time | [`SurfaceGuarantee`] | [`check_surface`] |
 //! | Lemma 1's settling time V^{1−η}(0)/(μ(1−η)) | — | [`lemma1_settling_time`] |
 //!
@@ -55,6 +56,7 @@ mod observer_convergence;
 pub mod quadrature;
 mod reaching;
 mod runner;
+mod saturated_gain;
 pub mod strategies;
 mod super_twisting;
 mod surface;
@@ -94,6 +96,7 @@ pub use reaching::{
     ReachingCase, ReachingCheckConfig, check_reaching_case, check_reaching_law, reaching_case,
 };
 pub use runner::{VerifyError, cases, run_cases};
+pub use saturated_gain::{SaturatedGainCase, SaturatedGainCheckConfig, check_saturated_gain};
 pub use super_twisting::{
     AdaptiveSuperTwistingCase, AdaptiveSuperTwistingCheckConfig, Perturbation, SuperTwistingCase,
     SuperTwistingCheckConfig, SuperTwistingGuarantee, check_adaptive_super_twisting,

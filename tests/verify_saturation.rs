@@ -1,0 +1,68 @@
+//! The anti-windup claim under input saturation: the projected Eq. (17) keeps its gain in
+//! [K_min, K_max] on saturated closed-loop runs; the unprojected law is rejected with a
+//! counterexample that names the saturation level and the time K̂ left the interval.
+
+use slidemode::adaptation::{
+    DeadZoneAdaptiveLaw, DeadZoneAdaptiveParams, Projection, ProjectionParams,
+};
+use slidemode::verify::{
+    Property, Relation, SaturatedGainCheckConfig, Value, check_saturated_gain,
+};
+
+fn dead_zone() -> DeadZoneAdaptiveLaw<f64> {
+    DeadZoneAdaptiveLaw::new(DeadZoneAdaptiveParams::paper()).unwrap()
+}
+
+/// [0, 10]: above the K̂1 ≈ 4.5 of the unsaturated article run (its Table 2 value too).
+fn projected() -> Projection<f64, DeadZoneAdaptiveLaw<f64>> {
+    Projection::new(ProjectionParams {
+        k_min: 0.0,
+        k_max: 10.0,
+        inner: dead_zone(),
+    })
+    .unwrap()
+}
+
+#[test]
+fn the_projected_gain_stays_in_its_interval_under_saturation() {
+    let cfg = SaturatedGainCheckConfig::default();
+    let report = check_saturated_gain(&projected(), (0.0, 10.0), &cfg).unwrap();
+    let tally = report.tally(Property::GainBounded).unwrap();
+    // Every sample of every case: 24 cases × 12 001 samples × 2 joints (fewer if a run
+    // with a very low limit diverged and was checked on its recorded part).
+    assert!(tally.evaluations > 24 * 2 * 1000, "{tally:?}");
+    // The bound is reached (slack 0 up to the tolerance): the projection did act.
+    assert!(tally.min_slack < 1e-6, "{tally:?}");
+}
+
+#[test]
+fn the_unprojected_law_winds_up_and_is_rejected() {
+    let cfg = SaturatedGainCheckConfig::default();
+    let err = check_saturated_gain(&dead_zone(), (0.0, 10.0), &cfg).unwrap_err();
+    let c = err.counterexample().expect("a counterexample");
+    assert_eq!(c.property, Property::GainBounded);
+    assert_eq!(c.relation, Relation::AtMost);
+    assert_eq!(c.bound, 10.0);
+    assert!(c.measured.1 > 10.0, "{c}");
+    // Shrunk towards a saturation level at which the arm still cannot follow.
+    let Some(&Value::Scalar(tau)) = c.input("τ_max (N·m)") else {
+        panic!("τ_max missing: {c}");
+    };
+    assert!((30.0..=60.0).contains(&tau), "{c}");
+    let text = c.to_string();
+    for needle in ["K̂ᵢ(t)", "τ_max", "K_max", "t (s)", "winds up"] {
+        assert!(text.contains(needle), "{needle} missing from:\n{text}");
+    }
+    println!("{text}");
+}
+
+#[test]
+fn an_invalid_configuration_is_an_error_before_any_run() {
+    let cfg = SaturatedGainCheckConfig {
+        saturation: (50.0, 10.0),
+        ..SaturatedGainCheckConfig::default()
+    };
+    assert!(check_saturated_gain(&projected(), (0.0, 10.0), &cfg).is_err());
+    let cfg = SaturatedGainCheckConfig::default();
+    assert!(check_saturated_gain(&projected(), (-1.0, 10.0), &cfg).is_err());
+}
