@@ -15,9 +15,13 @@ use nalgebra::SVector;
 /// samples and τ is held between them, as in a digital drive.
 ///
 /// `()` is the ideal actuator (τ = u). A tuple `(A, B)` (or `(A, B, C)`) is the chain
-/// that applies A first: τ = b(a(u)); write a drive with a rate limit, a dead zone and a
-/// torque limit as `(rate_limit, dead_zone, saturation)`, i.e. saturation ∘ dead zone ∘
-/// rate limit.
+/// that applies A first: τ = b(a(u)). A current-controlled drive is
+/// `(saturation, rate_limit, dead_zone)`, dead zone ∘ rate limit ∘ saturation: the torque
+/// reference is limited, the current loop slews towards it, and stiction takes its share
+/// at the output. The order matters: a rate limiter placed *before* the saturation
+/// integrates the unlimited command, its state winds up beyond τ_max, and the torque stays
+/// pinned at the limit for (u − τ_max)/R after the command reverses — enough to destabilise
+/// the article's loop (`examples/nonideal`, docs/robustness.md).
 pub trait Actuator<T: Real, const N: usize> {
     /// The actuator's state (`()` for a static map).
     type State: OdeState<T>;
