@@ -1,16 +1,18 @@
 //! A long run: 10⁷ sample periods (10⁴ s at 1 kHz) of the article's controller on the
 //! Franka Panda (7 DOF, from its URDF; the closed loop of `examples/panda.rs`) under
-//! sampled-data control, recording once per second. While it runs, a monitor thread
+//! sampled-data control, recording every 10 s. While it runs, a monitor thread
 //! prints the process's resident memory (VmRSS) and peak (VmHWM) from
 //! /proc/self/status, and the allocations made on the simulating thread (a counting
 //! global allocator): both must stay flat — the run allocates its recording once, before
 //! the first step, and nothing per step.
 //!
-//! `cargo run --release --example long_run [-- STEPS]` (default 10⁷; Linux for the memory
-//! figures).
+//! `cargo run --release --example long_run [-- [--project K_MAX] [STEPS]]` (default 10⁷
+//! steps; `--project` keeps Eq. 17's gain in [0, K_MAX]; Linux for the memory figures).
 
 use nalgebra::SVector;
-use slidemode::adaptation::{DeadZoneAdaptiveLaw, DeadZoneAdaptiveParams};
+use slidemode::adaptation::{
+    AdaptationLaw, DeadZoneAdaptiveLaw, DeadZoneAdaptiveParams, Projection, ProjectionParams,
+};
 use slidemode::controller::SlidingModeController;
 use slidemode::dynamics::{SerialChain, load_urdf_file};
 use slidemode::laws::{ModifiedReachingLaw, ModifiedReachingLawParams, Switching};
@@ -22,6 +24,7 @@ use slidemode::state::{DesiredState, JointState};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::error::Error;
+use std::sync::Barrier;
 use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
@@ -73,17 +76,24 @@ impl<R: Reference<f64, N>, const N: usize> Reference<f64, N> for Progress<R> {
 
 /// (VmRSS, VmHWM) in kB, from /proc/self/status (`None` off Linux).
 fn memory_kb() -> Option<(u64, u64)> {
+    Some((status_kb("VmRSS:")?, status_kb("VmHWM:")?))
+}
+
+/// One `kB` field of /proc/self/status (`None` off Linux).
+fn status_kb(name: &str) -> Option<u64> {
     let status = std::fs::read_to_string("/proc/self/status").ok()?;
-    let field = |name: &str| {
-        status
-            .lines()
-            .find(|l| l.starts_with(name))?
-            .split_whitespace()
-            .nth(1)?
-            .parse()
-            .ok()
-    };
-    Some((field("VmRSS:")?, field("VmHWM:")?))
+    status
+        .lines()
+        .find(|l| l.starts_with(name))?
+        .split_whitespace()
+        .nth(1)?
+        .parse()
+        .ok()
+}
+
+/// (RssAnon, RssFile) in kB.
+fn split_kb() -> Option<(u64, u64)> {
+    Some((status_kb("RssAnon:")?, status_kb("RssFile:")?))
 }
 
 fn report(label: &str, started: Instant) {
@@ -103,10 +113,30 @@ fn report(label: &str, started: Instant) {
 const N: usize = 7;
 
 fn main() -> Result<(), Box<dyn Error>> {
-    let steps: u64 = match std::env::args().nth(1) {
-        Some(s) => s.parse()?,
-        None => 10_000_000,
-    };
+    let (mut steps, mut project) = (10_000_000u64, None);
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        match a.as_str() {
+            "--project" => project = Some(args.next().ok_or("--project needs K_MAX")?.parse()?),
+            n => steps = n.parse()?,
+        }
+    }
+    let eq17 = DeadZoneAdaptiveLaw::new(DeadZoneAdaptiveParams::paper())?;
+    match project {
+        None => run(eq17, steps),
+        Some(k_max) => run(
+            Projection::new(ProjectionParams {
+                k_min: 0.0,
+                k_max,
+                inner: eq17,
+            })?,
+            steps,
+        ),
+    }
+}
+
+/// The run with the adaptation `adaptation` in place of Eq. (17).
+fn run<A: AdaptationLaw<f64, N> + Copy>(adaptation: A, steps: u64) -> Result<(), Box<dyn Error>> {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/robots/panda_arm7.urdf");
     let nominal = SerialChain::<f64, N>::from_description(&load_urdf_file(path)?)?;
 
@@ -125,7 +155,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         nominal,
         slidemode::surfaces::LinearSurface::uniform(3.0)?,
         law,
-        DeadZoneAdaptiveLaw::new(DeadZoneAdaptiveParams::paper())?,
+        adaptation,
         DisturbanceObserver::uniform(40.0)?,
     );
     let (lower, upper) = nominal.position_limits();
@@ -143,7 +173,7 @@ fn main() -> Result<(), Box<dyn Error>> {
     let t_final = steps as f64 * period;
     let cfg = SimConfig::new(
         t_final,
-        1.0f64.min(t_final),
+        10.0f64.min(t_final),
         Integrator::SampledData {
             period,
             substeps: 1,
@@ -153,18 +183,24 @@ fn main() -> Result<(), Box<dyn Error>> {
 
     println!(
         "Panda ({N} DOF), the article's controller, {steps} sample periods of 1 ms \
-         (t_f = {t_final} s), one RK4 step of the arm per period, recorded every 1 s\n"
+         (t_f = {t_final} s), one RK4 step of the arm per period, recorded every 10 s\n"
     );
     println!(
         "{:>8} {:>8} {:>12} {:>12} {:>12} {:>12} {:>14}",
         "", "wall (s)", "simulated(s)", "VmRSS (kB)", "VmHWM (kB)", "allocations", "bytes alloc."
     );
     let started = Instant::now();
-    let start_memory = memory_kb();
-    report("start", started);
     let done = AtomicBool::new(false);
+    // The monitor reports the starting memory once it runs (its own stack and buffers
+    // included), then the simulation starts.
+    let ready = Barrier::new(2);
+    let mut start_memory = None;
+    let mut start_split = None;
     let result = std::thread::scope(|s| {
-        s.spawn(|| {
+        let monitor = s.spawn(|| {
+            report("start", started);
+            let start = (memory_kb(), split_kb());
+            ready.wait();
             let mut next = Duration::from_secs(5);
             while !done.load(Ordering::Relaxed) {
                 std::thread::sleep(Duration::from_millis(50));
@@ -173,11 +209,16 @@ fn main() -> Result<(), Box<dyn Error>> {
                     next += Duration::from_secs(5);
                 }
             }
+            start
         });
+        ready.wait();
         COUNTING.with(|c| c.set(true));
         let result = cl.simulate(x0, &cfg);
         COUNTING.with(|c| c.set(false));
         done.store(true, Ordering::Relaxed);
+        if let Ok((memory, split)) = monitor.join() {
+            (start_memory, start_split) = (memory, split);
+        }
         result
     });
     report("end", started);
@@ -203,11 +244,19 @@ fn main() -> Result<(), Box<dyn Error>> {
     );
     if let (Some((rss, _)), Some((_, hwm))) = (start_memory, memory_kb()) {
         println!(
-            "VmHWM {hwm} kB ≤ VmRSS at the start {rss} kB + the recording {} kB = {} kB: \
-             resident memory grows only as the preallocated recording's pages are first \
-             written",
+            "peak resident memory VmHWM {hwm} kB = {rss} kB at the start + {} kB; the \
+             recording, allocated before the first step, is {} kB (its pages become \
+             resident as it fills)",
+            hwm.saturating_sub(rss),
             bytes / 1024,
-            rss + bytes as u64 / 1024
+        );
+    }
+    if let (Some((anon0, file0)), Some((anon, file))) = (start_split, split_kb()) {
+        println!(
+            "resident now: anonymous (heap, stacks) {anon} kB (+{} since the start), \
+             file-backed (the program's code) {file} kB (+{})",
+            anon.saturating_sub(anon0),
+            file.saturating_sub(file0)
         );
     }
     Ok(())
