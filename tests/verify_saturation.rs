@@ -28,6 +28,7 @@ fn the_projected_gain_stays_in_its_interval_under_saturation() {
     let cfg = SaturatedGainCheckConfig::default();
     let report = check_saturated_gain(&projected(), (0.0, 10.0), &cfg).unwrap();
     let tally = report.tally(Property::GainBounded).unwrap();
+    println!("{report}");
     // Every sample of every case: 24 cases × 12 001 samples × 2 joints (fewer if a run
     // with a very low limit diverged and was checked on its recorded part).
     assert!(tally.evaluations > 24 * 2 * 1000, "{tally:?}");
