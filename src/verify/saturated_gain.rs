@@ -7,8 +7,9 @@ use super::strategies;
 use crate::adaptation::AdaptationLaw;
 use crate::controller::Instrumented;
 use crate::error::{ParamError, check};
-use crate::plants::ModelUncertainty;
-use crate::plants::{PerturbedPlant, SinusoidalDisturbance, TorqueSaturation, TwoLinkArm};
+use crate::plants::{
+    ModelUncertainty, PerturbedPlant, SinusoidalDisturbance, TorqueSaturation, TwoLinkArm,
+};
 use crate::scenario::{PaperScenario, article_controller};
 use crate::sim::{ClosedLoop, Integrator, SimConfig, Trajectory};
 use proptest::prelude::*;
