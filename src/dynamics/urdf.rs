@@ -34,7 +34,7 @@
 //!   revolute joint, no rotational inertia either) would give M(q) a zero row: error
 //!   [`UrdfError::MissingInertial`]. URDF has no armature, so this is checked without
 //!   one; a massless body with mass below it (a wrist's intermediate link) is fine.
-//! - **Bounds.** A document above [`MAX_URDF_BYTES`](super::MAX_URDF_BYTES), nested
+//! - **Bounds.** A document above [`MAX_URDF_BYTES`], nested
 //!   deeper than [`MAX_URDF_DEPTH`](super::MAX_URDF_DEPTH) or with more than
 //!   [`MAX_URDF_ELEMENTS`](super::MAX_URDF_ELEMENTS) links and joints is refused with a
 //!   typed error before it is built (deep nesting would overflow urdf-rs's recursion).
