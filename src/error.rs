@@ -36,6 +36,14 @@ pub enum ModelError {
         /// The first non-finite entry.
         index: usize,
     },
+    /// A result computed from finite inputs is NaN or infinite (e.g. the control u).
+    #[error("`{what}`[{index}] is not finite although its inputs are")]
+    NonFiniteOutput {
+        /// The quantity, e.g. `u`.
+        what: &'static str,
+        /// The first non-finite entry.
+        index: usize,
+    },
 }
 
 /// The first index of `x` that is not finite, if any.

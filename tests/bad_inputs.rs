@@ -355,3 +355,55 @@ fn tolerances_that_would_never_finish_are_refused_by_every_consumer() {
         "{r:?}"
     );
 }
+
+/// The controller step as an embedded caller uses it: a NaN or infinite measurement or
+/// reference is a typed error naming it, never a NaN torque.
+#[test]
+fn the_controller_step_refuses_a_non_finite_measurement_or_reference() {
+    use slidemode::ModelError;
+    use slidemode::controller::Controller;
+    let sc = PaperScenario::<f64>::paper();
+    let ctrl = sc.controller(PaperMethod::Proposed).unwrap();
+    let reference = sc.reference();
+    let (x0, xd0) = (sc.initial_state(), reference.desired(0.0));
+    let c0 = ctrl.initial_state(0.0, &x0, &xd0);
+    assert!(ctrl.control(0.0, &x0, &xd0, &c0).is_ok());
+    let mut x = x0;
+    x.qd[1] = f64::NAN;
+    assert_eq!(
+        ctrl.control(0.0, &x, &xd0, &c0).unwrap_err(),
+        ModelError::NonFiniteInput {
+            argument: "qd",
+            index: 1
+        }
+    );
+    let mut x = x0;
+    x.q[0] = f64::INFINITY;
+    assert_eq!(
+        ctrl.control(0.0, &x, &xd0, &c0).unwrap_err(),
+        ModelError::NonFiniteInput {
+            argument: "q",
+            index: 0
+        }
+    );
+    let mut xd = xd0;
+    xd.qdd[0] = f64::NAN;
+    assert_eq!(
+        ctrl.control(0.0, &x0, &xd, &c0).unwrap_err(),
+        ModelError::NonFiniteInput {
+            argument: "qdd_d",
+            index: 0
+        }
+    );
+    // Finite inputs but a NaN controller state (the observer's z₂): the output is named.
+    // u_sw = M0 (r − F̂) and M0 is full, so F̂₂ = NaN makes u₁ NaN already: index 0.
+    let mut c = c0;
+    c.3[1] = f64::NAN;
+    assert_eq!(
+        ctrl.control(0.0, &x0, &xd0, &c).unwrap_err(),
+        ModelError::NonFiniteOutput {
+            what: "u",
+            index: 0
+        }
+    );
+}

@@ -7,7 +7,7 @@ pub use instrumented::Instrumented;
 
 use crate::adaptation::AdaptationLaw;
 use crate::context::{AppliedControl, Context, SignalSink};
-use crate::error::ModelError;
+use crate::error::{ModelError, first_non_finite};
 use crate::laws::{ReachingContext, ReachingLaw};
 use crate::model::RobotModel;
 use crate::observers::Observer;
@@ -15,6 +15,31 @@ use crate::scalar::Real;
 use crate::state::{DesiredState, JointState, OdeState};
 use crate::surfaces::{SlidingSurface, SurfaceValue};
 use nalgebra::SVector;
+
+/// Why u is not finite: the first non-finite input, else the output itself.
+#[cold]
+fn non_finite_control<T: Real, const N: usize>(
+    x: &JointState<T, N>,
+    xd: &DesiredState<T, N>,
+    u: &SVector<T, N>,
+) -> ModelError {
+    let inputs = [
+        ("q", &x.q),
+        ("qd", &x.qd),
+        ("q_d", &xd.q),
+        ("qd_d", &xd.qd),
+        ("qdd_d", &xd.qdd),
+    ];
+    for (argument, v) in inputs {
+        if let Some(index) = first_non_finite(v.as_slice()) {
+            return ModelError::NonFiniteInput { argument, index };
+        }
+    }
+    ModelError::NonFiniteOutput {
+        what: "u",
+        index: first_non_finite(u.as_slice()).unwrap_or(0),
+    }
+}
 
 /// Everything one control evaluation produces.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -161,6 +186,12 @@ pub trait Controller<T: Real, const N: usize> {
 
     /// The control of Eq. (20)–(22) at time `t`, state `x`, reference `xd` and
     /// controller state `c`.
+    ///
+    /// # Errors
+    /// A model error; for [`SlidingModeController`], also a non-finite control:
+    /// [`ModelError::NonFiniteInput`] naming the measured or desired quantity (`q`, `qd`,
+    /// `q_d`, `qd_d`, `qdd_d`) and joint when one is NaN or infinite, else
+    /// [`ModelError::NonFiniteOutput`] (a component produced it from finite inputs).
     fn control(
         &self,
         t: T,
@@ -282,6 +313,10 @@ where
         // Eq. (21): P⁻¹[r(s) − F̂].
         let u_sw = ctx.mass * (r - f_hat);
         let u = u_eq + u_sw;
+        // One check on the hot path; the culprit is looked for only on failure.
+        if !u.max_abs().is_finite() {
+            return Err(non_finite_control(x, xd, &u));
+        }
         let nominal_acceleration = xd.qdd - surface.psi_over_gamma + r - f_hat;
         Ok(ControlOutput {
             u,

@@ -385,7 +385,13 @@ impl<P, C, R> ClosedLoop<P, C, R> {
         if !(finite(&xd.q) && finite(&xd.qd) && finite(&xd.qdd)) {
             return Some("reference");
         }
-        let out = self.controller.control(t, &y.x, &xd, &y.c).ok()?;
+        let out = match self.controller.control(t, &y.x, &xd, &y.c) {
+            Ok(out) => out,
+            Err(ModelError::NonFiniteInput { .. } | ModelError::NonFiniteOutput { .. }) => {
+                return Some("control");
+            }
+            Err(_) => return None,
+        };
         if !finite(&out.u) {
             return Some("control");
         }
