@@ -8,7 +8,9 @@ mod two_link;
 pub use disturbance::{
     ConstantDisturbance, Disturbance, NoDisturbance, SinusoidFields, SinusoidalDisturbance,
 };
-pub use perturbed::{ModelUncertainty, PerturbedPlant, UncertaintyFields};
+pub use perturbed::{
+    LinkUncertainty, LinkUncertaintyFields, ModelUncertainty, PerturbedPlant, UncertaintyFields,
+};
 pub use two_link::{CoriolisForm, GravityForm, InertiaForm, TwoLinkArm, TwoLinkParams};
 
 use crate::error::ModelError;

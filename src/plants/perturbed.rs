@@ -1,6 +1,6 @@
 //! A plant made of a nominal model, a multiplicative model error and a disturbance.
 
-use super::{Disturbance, Plant};
+use super::{Disturbance, Plant, TwoLinkParams};
 use crate::error::{ModelError, ParamError, check};
 use crate::model::RobotModel;
 use crate::scalar::Real;
@@ -92,6 +92,126 @@ impl<T: Real> From<ModelUncertainty<T>> for UncertaintyFields<T> {
             coriolis: u.coriolis,
             gravity: u.gravity,
         }
+    }
+}
+
+/// Relative errors of each link's inertial parameters: the true link i has mass
+/// (1 + β_i) m_i and rotational inertia (1 + β_i) I_i about an unchanged centre of mass,
+/// so its spatial inertia is (1 + β_i) × the nominal one.
+///
+/// M(q), C(q, q̇) and G(q) are linear in the links' spatial inertias (M = Σᵢ Jᵢᵀ Iᵢ Jᵢ,
+/// and C q̇ + G from the Newton–Euler recursion, each term linear in one Iᵢ; Featherstone,
+/// *Rigid Body Dynamics Algorithms*, 2008): with Mᵢ, Cᵢ, Gᵢ link i's contributions the
+/// true arm has M = Σᵢ (1 + β_i) Mᵢ, and the same for C and G. Equal β_i = α give the
+/// global error α of [`ModelUncertainty::uniform`]. Assumes the kinematics (lengths,
+/// axes, placements) and the joints' armature are known exactly. The true model is the
+/// nominal one with scaled links ([`scale_description`](Self::scale_description),
+/// [`scale_two_link`](Self::scale_two_link)), simulated with [`ModelUncertainty::none`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(
+        try_from = "LinkUncertaintyFields<T, N>",
+        into = "LinkUncertaintyFields<T, N>",
+        bound = "T: Real + serde::Serialize + serde::de::DeserializeOwned"
+    )
+)]
+pub struct LinkUncertainty<T: Real, const N: usize> {
+    relative: SVector<T, N>,
+}
+
+impl<T: Real, const N: usize> LinkUncertainty<T, N> {
+    /// Validated: every β_i finite and > −1 (a link's mass stays positive).
+    pub fn new(relative: SVector<T, N>) -> Result<Self, ParamError> {
+        for &b in relative.iter() {
+            check::finite("β (a link's relative error)", b)?;
+            if b <= -T::one() {
+                return Err(ParamError {
+                    name: "β (a link's relative error)",
+                    value: crate::scalar::to_f64(b),
+                    requirement: "> -1 (the link's mass must stay positive)",
+                });
+            }
+        }
+        Ok(Self { relative })
+    }
+
+    /// β_1 … β_N, root to tip.
+    pub fn relative(&self) -> &SVector<T, N> {
+        &self.relative
+    }
+
+    /// The description of the true arm: body i's mass and inertia about its COM times
+    /// (1 + β_i), everything else as in `desc`.
+    ///
+    /// # Errors
+    /// When `desc` does not have N bodies.
+    pub fn scale_description(
+        &self,
+        desc: &crate::dynamics::ChainDescription,
+    ) -> Result<crate::dynamics::ChainDescription, ParamError> {
+        if desc.bodies.len() != N {
+            return Err(ParamError {
+                name: "β (a link's relative error)",
+                value: desc.bodies.len() as f64,
+                requirement: "one per moving body of the chain (the value is the chain's count)",
+            });
+        }
+        let mut out = desc.clone();
+        for (body, &b) in out.bodies.iter_mut().zip(self.relative.iter()) {
+            let f = 1.0 + crate::scalar::to_f64(b);
+            body.inertial.mass *= f;
+            for row in &mut body.inertial.inertia_about_com {
+                for x in row {
+                    *x *= f;
+                }
+            }
+        }
+        Ok(out)
+    }
+}
+
+impl<T: Real> LinkUncertainty<T, 2> {
+    /// The article's arm with link i's mass m_i and inertia j_i times (1 + β_i).
+    pub fn scale_two_link(&self, p: TwoLinkParams<T>) -> TwoLinkParams<T> {
+        let f = |i: usize| T::one() + self.relative[i];
+        TwoLinkParams {
+            m1: p.m1 * f(0),
+            j1: p.j1 * f(0),
+            m2: p.m2 * f(1),
+            j2: p.j2 * f(1),
+            ..p
+        }
+    }
+}
+
+/// The serialised form of a [`LinkUncertainty`] (`links = [β_1, …]`), validated by its
+/// `new`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(
+        deny_unknown_fields,
+        bound = "T: Real + serde::Serialize + serde::de::DeserializeOwned"
+    )
+)]
+pub struct LinkUncertaintyFields<T: Real, const N: usize> {
+    /// β_1 … β_N.
+    pub links: SVector<T, N>,
+}
+
+impl<T: Real, const N: usize> TryFrom<LinkUncertaintyFields<T, N>> for LinkUncertainty<T, N> {
+    type Error = ParamError;
+    fn try_from(f: LinkUncertaintyFields<T, N>) -> Result<Self, ParamError> {
+        Self::new(f.links)
+    }
+}
+
+impl<T: Real, const N: usize> From<LinkUncertainty<T, N>> for LinkUncertaintyFields<T, N> {
+    fn from(u: LinkUncertainty<T, N>) -> Self {
+        Self { links: u.relative }
     }
 }
 

@@ -48,11 +48,31 @@ pub fn simulate<M: RobotModel<f64, N>, const N: usize>(
     Ok((traj, m))
 }
 
+/// A built scenario of any robot and DOF, behind one object-safe interface (the const-N
+/// code is chosen once, when the file is read).
+pub trait Scenario {
+    /// Simulates, prints nothing, writes `out` (complete or untouched); returns the
+    /// metrics table.
+    fn run(&self, file: &Path, out: &Path) -> Result<String, RunError>;
+    /// Simulates; the metrics as JSON, or the failure's message.
+    fn simulate_metrics(&self) -> Result<serde_json::Value, String>;
+}
+
+impl<M: RobotModel<f64, N>, const N: usize> Scenario for BuiltN<M, N> {
+    fn run(&self, file: &Path, out: &Path) -> Result<String, RunError> {
+        run_n(self, file, out)
+    }
+
+    fn simulate_metrics(&self) -> Result<serde_json::Value, String> {
+        simulate(self)
+            .map_err(|e| e.to_string())
+            .and_then(|(_, m)| serde_json::to_value(m).map_err(|e| e.to_string()))
+    }
+}
+
 /// Simulates any built scenario; its metrics as JSON, or the failure's message.
 pub fn simulate_any(b: &Built) -> Result<serde_json::Value, String> {
-    crate::with_built!(b, b => simulate(b)
-        .map_err(|e| e.to_string())
-        .and_then(|(_, m)| serde_json::to_value(m).map_err(|e| e.to_string())))
+    b.simulate_metrics()
 }
 
 /// The metrics table as printed.
@@ -134,7 +154,7 @@ fn csv<const N: usize>(traj: &Trajectory<f64, N>, cols: &[String], stride: usize
 
 /// Runs `b` and writes `out` (complete or untouched); returns the printed report.
 pub fn run(b: &Built, file: &Path, out: &Path) -> Result<String, RunError> {
-    crate::with_built!(b, b => run_n(b, file, out))
+    b.run(file, out)
 }
 
 fn run_n<M: RobotModel<f64, N>, const N: usize>(

@@ -13,12 +13,16 @@ use serde_json::Value;
 use slidemode::ParamError;
 use slidemode::adaptation::AnyAdaptation;
 use slidemode::controller::SlidingModeController;
-use slidemode::dynamics::SerialChain;
 use slidemode::dynamics::urdf::load_urdf_file;
+use slidemode::dynamics::{
+    ChainDescription, DofVisitor, DynamicChain, MAX_DISPATCH_DOF, SerialChain, dispatch,
+};
 use slidemode::laws::{AnyReachingLaw, ConstantRateReachingLaw, ExponentialReachingLaw};
 use slidemode::metrics::MetricsConfig;
 use slidemode::observers::{AnyObserver, DisturbanceObserver};
-use slidemode::plants::{Disturbance, ModelUncertainty, PerturbedPlant, TwoLinkArm};
+use slidemode::plants::{
+    Disturbance, LinkUncertainty, ModelUncertainty, PerturbedPlant, TwoLinkArm,
+};
 use slidemode::reference::{ExponentialTrajectory, Reference, SinusoidalTrajectory};
 use slidemode::scenario::{PaperReading, PaperScenario};
 use slidemode::sim::{ClosedLoop, Integrator, SimConfig, Tolerances};
@@ -78,11 +82,8 @@ pub enum RobotSpec {
     },
 }
 
-/// The DOFs a URDF robot may have in a scenario file (const-N code per entry).
-pub const URDF_DOFS: [usize; 3] = [2, 6, 7];
-
-/// The model error, global (one α for M, C, G) or per term.
-#[derive(Debug, Clone, Copy, Deserialize)]
+/// The model error: global (one α for M, C, G), per term, or per link.
+#[derive(Debug, Clone, Deserialize)]
 #[serde(untagged)]
 pub enum UncertaintySpec {
     /// δM = δC = δG = α × nominal.
@@ -95,6 +96,12 @@ pub enum UncertaintySpec {
         coriolis: f64,
         /// α_G.
         gravity: f64,
+    },
+    /// β_i per link, root to tip: link i's mass and inertia are (1 + β_i) × nominal
+    /// ([`LinkUncertainty`]).
+    Links {
+        /// β_1 … β_N.
+        links: Vec<f64>,
     },
 }
 
@@ -475,42 +482,10 @@ pub struct BuiltN<M, const N: usize> {
     pub robot_file: Option<std::path::PathBuf>,
 }
 
-/// A built scenario of any supported robot: the run-time DOF dispatched to const-N code.
-pub enum Built {
-    /// The article's arm.
-    Paper(Box<BuiltN<TwoLinkArm<f64>, 2>>),
-    /// A 2-DOF URDF arm.
-    Urdf2(Box<BuiltN<SerialChain<f64, 2>, 2>>),
-    /// A 6-DOF URDF arm (e.g. the UR5).
-    Urdf6(Box<BuiltN<SerialChain<f64, 6>, 6>>),
-    /// A 7-DOF URDF arm (e.g. the Panda).
-    Urdf7(Box<BuiltN<SerialChain<f64, 7>, 7>>),
-}
-
-/// Evaluates `$body` with `$b` bound to the [`BuiltN`] inside a `&`[`Built`].
-#[macro_export]
-macro_rules! with_built {
-    ($built:expr, $b:ident => $body:expr) => {
-        match $built {
-            $crate::scenario::Built::Paper($b) => {
-                let $b = &**$b;
-                $body
-            }
-            $crate::scenario::Built::Urdf2($b) => {
-                let $b = &**$b;
-                $body
-            }
-            $crate::scenario::Built::Urdf6($b) => {
-                let $b = &**$b;
-                $body
-            }
-            $crate::scenario::Built::Urdf7($b) => {
-                let $b = &**$b;
-                $body
-            }
-        }
-    };
-}
+/// A built scenario of any supported robot and DOF: the const-N code chosen once, when
+/// the file is read (for a URDF robot through [`dispatch`], 1 to [`MAX_DISPATCH_DOF`]
+/// moving joints).
+pub type Built = Box<dyn crate::run_cmd::Scenario>;
 
 fn at(path: &str) -> KeyPath {
     KeyPath::parse(path).unwrap_or_default()
@@ -549,7 +524,11 @@ fn build_checked(tree: &Value, default_name: &str, base: &Path) -> Result<Built,
             };
             let paper = PaperScenario::new(reading);
             let arm = TwoLinkArm::new(paper.arm).map_err(param("robot"))?;
-            build_n(&spec, arm, default_name, Some(reading)).map(|b| Built::Paper(Box::new(b)))
+            let truth = |links: &LinkUncertainty<f64, 2>| {
+                TwoLinkArm::new(links.scale_two_link(paper.arm)).map_err(param(LINKS))
+            };
+            let b = build_n(&spec, arm, truth, default_name, Some(reading))?;
+            Ok(Box::new(b))
         }
         RobotSpec::Urdf {
             file,
@@ -594,52 +573,61 @@ fn build_checked(tree: &Value, default_name: &str, base: &Path) -> Result<Built,
                 }
                 desc.gravity = *g;
             }
-            let chain_err = |e: slidemode::dynamics::DynamicsError| {
-                TreeError::at(at("robot.file"), e.to_string())
+            let chain = DynamicChain::from_description(&desc)
+                .map_err(|e| TreeError::at(at("robot.file"), e.to_string()))?;
+            let visitor = UrdfBuild {
+                spec: &spec,
+                desc: &desc,
+                default_name,
+                robot_file: &path,
             };
-            match names.len() {
-                2 => build_n(
-                    &spec,
-                    SerialChain::from_description(&desc).map_err(chain_err)?,
-                    default_name,
-                    None,
-                )
-                .map(|mut b| {
-                    b.robot_file = Some(path.clone());
-                    Built::Urdf2(Box::new(b))
-                }),
-                6 => build_n(
-                    &spec,
-                    SerialChain::from_description(&desc).map_err(chain_err)?,
-                    default_name,
-                    None,
-                )
-                .map(|mut b| {
-                    b.robot_file = Some(path.clone());
-                    Built::Urdf6(Box::new(b))
-                }),
-                7 => build_n(
-                    &spec,
-                    SerialChain::from_description(&desc).map_err(chain_err)?,
-                    default_name,
-                    None,
-                )
-                .map(|mut b| {
-                    b.robot_file = Some(path.clone());
-                    Built::Urdf7(Box::new(b))
-                }),
-                n => Err(TreeError::at(
+            dispatch(&chain, visitor).map_err(|_| {
+                TreeError::at(
                     at("robot.joints"),
-                    format!("{n} DOF: scenario files support URDF robots of {URDF_DOFS:?} DOF"),
-                )),
-            }
+                    format!(
+                        "{} moving joints: scenario files support URDF robots of 1 to \
+                         {MAX_DISPATCH_DOF} moving joints",
+                        names.len()
+                    ),
+                )
+            })?
         }
     }
 }
 
+/// The key of per-link model errors.
+const LINKS: &str = "plant.uncertainty.links";
+
+/// Builds a URDF scenario once its DOF is a constant.
+struct UrdfBuild<'a> {
+    spec: &'a ScenarioSpec,
+    desc: &'a ChainDescription,
+    default_name: &'a str,
+    robot_file: &'a Path,
+}
+
+impl DofVisitor<f64> for UrdfBuild<'_> {
+    type Output = Result<Built, TreeError>;
+
+    fn visit<const N: usize>(self, chain: SerialChain<f64, N>) -> Self::Output {
+        let desc = self.desc;
+        let truth = |links: &LinkUncertainty<f64, N>| {
+            let scaled = links.scale_description(desc).map_err(param(LINKS))?;
+            SerialChain::from_description(&scaled)
+                .map_err(|e| TreeError::at(at(LINKS), e.to_string()))
+        };
+        let mut b = build_n(self.spec, chain, truth, self.default_name, None)?;
+        b.robot_file = Some(self.robot_file.to_path_buf());
+        Ok(Box::new(b))
+    }
+}
+
+/// Builds the scenario on the nominal `model`; `truth` makes the true arm from per-link
+/// errors, when the file gives them.
 fn build_n<M, const N: usize>(
     spec: &ScenarioSpec,
     model: M,
+    truth: impl FnOnce(&LinkUncertainty<f64, N>) -> Result<M, TreeError>,
     default_name: &str,
     reading: Option<PaperReading<f64>>,
 ) -> Result<BuiltN<M, N>, TreeError>
@@ -647,22 +635,36 @@ where
     M: Clone + PartialEq,
 {
     let p: PlantSpec<N> = from_tree(&spec.plant, &at("plant"))?;
-    let uncertainty = match p.uncertainty {
-        UncertaintySpec::Global(a) => ModelUncertainty::uniform(a),
+    let global = |u: Result<ModelUncertainty<f64>, ParamError>| {
+        u.map(|u| (u, model.clone()))
+            .map_err(param("plant.uncertainty"))
+    };
+    let (uncertainty, true_model) = match p.uncertainty {
+        UncertaintySpec::Global(a) => global(ModelUncertainty::uniform(a))?,
         UncertaintySpec::Terms {
             mass,
             coriolis,
             gravity,
-        } => ModelUncertainty::new(mass, coriolis, gravity),
-    }
-    .map_err(param("plant.uncertainty"))?;
+        } => global(ModelUncertainty::new(mass, coriolis, gravity))?,
+        UncertaintySpec::Links { links } => {
+            if links.len() != N {
+                return Err(TreeError::at(
+                    at(LINKS),
+                    format!("{} values; the robot has {N} links", links.len()),
+                ));
+            }
+            let links =
+                LinkUncertainty::new(SVector::from_column_slice(&links)).map_err(param(LINKS))?;
+            (ModelUncertainty::none(), truth(&links)?)
+        }
+    };
     check_vec("plant.q0", &p.q0)?;
     check_vec("plant.qd0", &p.qd0)?;
     let mut terms = Vec::new();
     for (k, d) in p.disturbance.iter().enumerate() {
         terms.push(disturbance_term(d, &format!("plant.disturbance[{k}]"))?);
     }
-    let plant = PerturbedPlant::new(model.clone(), uncertainty, DisturbanceSum { terms });
+    let plant = PerturbedPlant::new(true_model, uncertainty, DisturbanceSum { terms });
 
     let r: ReferenceSpec<N> = from_tree(&spec.reference, &at("reference"))?;
     let reference = reference(&r)?;
