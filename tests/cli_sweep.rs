@@ -93,6 +93,15 @@ fn three_shards_in_separate_processes_equal_the_unsharded_sweep() {
     assert_eq!(summary["failures"], 0);
     assert!(summary["metrics"]["ise1"]["p95"].as_f64().expect("p95") > 0.0);
     assert!(m1.join("hist-ise1.svg").exists());
+    // Box plots beside the histograms: one figure per metric, a box per joint.
+    for family in ["ec", "ise", "iae", "itae", "st", "chattering"] {
+        let svg = std::fs::read_to_string(m1.join(format!("box-{family}.svg"))).expect(family);
+        assert!(
+            svg.contains(&format!("{family}1")) && svg.contains(&format!("{family}2")),
+            "{family}: a box per joint"
+        );
+        assert!(svg.contains("p25 to p75") && svg.contains("12 samples"));
+    }
 }
 
 #[test]

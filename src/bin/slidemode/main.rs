@@ -88,7 +88,7 @@ enum Command {
         #[arg(long, value_name = "I")]
         only: Option<u64>,
     },
-    /// Merge shard outputs into one summary with histograms.
+    /// Merge shard outputs into one summary with histograms and box plots.
     Merge {
         /// Directories holding samples-*.jsonl and shard-*.json.
         #[arg(required = true)]

@@ -1,5 +1,5 @@
 //! `slidemode merge`: shard outputs into one summary (statistics per metric, failure rate,
-//! worst samples with the command that reruns each), plus histograms.
+//! worst samples with the command that reruns each), plus histograms and box plots.
 
 use crate::output::{IoError, OutputError, check_replaceable, write_dir_atomically, write_file};
 use crate::plot::{self, PlotError};
@@ -289,6 +289,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path, worst_by: &str) -> Result<String, Mer
             .map(|svg| (format!("hist-{k}.svg"), svg))
         })
         .collect::<Result<_, _>>()?;
+    let figs = [figs, box_plots(&values)?].concat();
     write_dir_atomically(
         out,
         MARKER,
@@ -304,6 +305,35 @@ pub fn merge(dirs: &[PathBuf], out: &Path, worst_by: &str) -> Result<String, Mer
         },
     )?;
     Ok(text)
+}
+
+/// One box-plot figure per metric family (`box-ise.svg`: a box per joint, ise1, ise2, …),
+/// the joints of one family sharing its unit.
+fn box_plots(values: &BTreeMap<String, Vec<f64>>) -> Result<Vec<(String, String)>, PlotError> {
+    let mut families: BTreeMap<&str, Vec<plot::BoxStats>> = BTreeMap::new();
+    for (k, v) in values {
+        let base = k.trim_end_matches(|c: char| c.is_ascii_digit());
+        if let Some(b) = plot::BoxStats::of(k.clone(), v) {
+            families.entry(base).or_default().push(b);
+        }
+    }
+    families
+        .into_iter()
+        .map(|(base, boxes)| {
+            let samples = values
+                .iter()
+                .filter(|(k, _)| k.trim_end_matches(|c: char| c.is_ascii_digit()) == base)
+                .map(|(_, v)| v.len())
+                .max()
+                .unwrap_or(0);
+            plot::boxes(
+                &format!("{base} per joint over {samples} samples"),
+                &metric_axis(base),
+                &boxes,
+            )
+            .map(|svg| (format!("box-{base}.svg"), svg))
+        })
+        .collect()
 }
 
 /// The x-axis label of a metric's histogram, with its unit.

@@ -80,7 +80,10 @@ fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     if !lo.is_finite() {
         return (-1.0, 1.0);
     }
-    let pad = ((hi - lo) * 0.05).max(1e-9 * hi.abs().max(1.0));
+    // 5 % of the span, or of the magnitude when the values (nearly) coincide, so a
+    // constant series (e.g. settling times all 0) gets a readable axis.
+    let pad = ((hi - lo) * 0.05).max(0.05 * hi.abs().max(lo.abs()));
+    let pad = if pad > 0.0 { pad } else { 1.0 };
     (lo - pad, hi + pad)
 }
 
@@ -178,6 +181,183 @@ pub fn histogram(title: &str, x: &str, values: &[f64], bins: usize) -> Result<St
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
             .label_font(("sans-serif", 16))
+            .draw()
+            .map_err(|x| e(x.to_string()))?;
+        root.present().map_err(|x| e(x.to_string()))?;
+    }
+    Ok(svg)
+}
+
+/// One box of a box plot: a label and the summary of its values.
+pub struct BoxStats {
+    /// The box's label on the x axis.
+    pub label: String,
+    /// Smallest value.
+    pub min: f64,
+    /// 5th percentile (the lower whisker).
+    pub p5: f64,
+    /// 25th percentile (the box's bottom).
+    pub q1: f64,
+    /// Median (the bar).
+    pub median: f64,
+    /// 75th percentile (the box's top).
+    pub q3: f64,
+    /// 95th percentile (the upper whisker).
+    pub p95: f64,
+    /// Largest value.
+    pub max: f64,
+    /// Mean (a diamond).
+    pub mean: f64,
+}
+
+impl BoxStats {
+    /// The summary of `values` (finite ones; percentiles by nearest rank, as the merged
+    /// summary's), or `None` when none is finite.
+    pub fn of(label: String, values: &[f64]) -> Option<Self> {
+        let mut v: Vec<f64> = values.iter().copied().filter(|x| x.is_finite()).collect();
+        if v.is_empty() {
+            return None;
+        }
+        v.sort_by(f64::total_cmp);
+        let n = v.len();
+        let pct = |p: f64| v[((p * n as f64).ceil() as usize).clamp(1, n) - 1];
+        Some(Self {
+            label,
+            min: v[0],
+            p5: pct(0.05),
+            q1: pct(0.25),
+            median: pct(0.5),
+            q3: pct(0.75),
+            p95: pct(0.95),
+            max: v[n - 1],
+            mean: v.iter().sum::<f64>() / n as f64,
+        })
+    }
+}
+
+/// Box plots side by side (one per [`BoxStats`]): box from the 25th to the 75th
+/// percentile with a bar at the median, whiskers to the 5th and 95th, dots at the
+/// minimum and maximum, a diamond at the mean; as SVG text.
+pub fn boxes(title: &str, y: &str, stats: &[BoxStats]) -> Result<String, PlotError> {
+    let e = err(title);
+    let n = stats.len().max(1);
+    let (y0, y1) = range(stats.iter().flat_map(|b| [b.min, b.max]));
+    // Headroom for the legend above the highest box.
+    let y1 = y1 + 0.3 * (y1 - y0);
+    let labels: Vec<String> = stats.iter().map(|b| b.label.clone()).collect();
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+        root.fill(&WHITE).map_err(|x| e(x.to_string()))?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 26))
+            .margin(18)
+            .x_label_area_size(50)
+            .y_label_area_size(90)
+            .build_cartesian_2d(-0.5..n as f64 - 0.5, y0..y1)
+            .map_err(|x| e(x.to_string()))?;
+        let label_of = |x: &f64| {
+            let k = x.round();
+            if (x - k).abs() < 1e-6 && k >= 0.0 {
+                labels.get(k as usize).cloned().unwrap_or_default()
+            } else {
+                String::new()
+            }
+        };
+        chart
+            .configure_mesh()
+            .disable_x_mesh()
+            .x_labels(2 * n + 1)
+            .x_label_formatter(&label_of)
+            .x_desc("metric, joint")
+            .y_desc(y)
+            .label_style(("sans-serif", 16))
+            .axis_desc_style(("sans-serif", 18))
+            .draw()
+            .map_err(|x| e(x.to_string()))?;
+        let fill = Palette99::pick(0).to_rgba();
+        let line = BLACK.stroke_width(2);
+        let w = 0.25;
+        chart
+            .draw_series(stats.iter().enumerate().map(|(k, b)| {
+                let x = k as f64;
+                Rectangle::new([(x - w, b.q1), (x + w, b.q3)], fill.mix(0.45).filled())
+            }))
+            .map_err(|x| e(x.to_string()))?
+            .label("p25 to p75, bar at the median")
+            .legend(move |(a, b)| {
+                Rectangle::new([(a, b - 6), (a + 16, b + 6)], fill.mix(0.45).filled())
+            });
+        chart
+            .draw_series(stats.iter().enumerate().flat_map(|(k, b)| {
+                let x = k as f64;
+                [
+                    PathElement::new(vec![(x - w, b.q1), (x + w, b.q1)], line),
+                    PathElement::new(vec![(x - w, b.q3), (x + w, b.q3)], line),
+                    PathElement::new(vec![(x - w, b.q1), (x - w, b.q3)], line),
+                    PathElement::new(vec![(x + w, b.q1), (x + w, b.q3)], line),
+                    PathElement::new(
+                        vec![(x - w, b.median), (x + w, b.median)],
+                        BLACK.stroke_width(4),
+                    ),
+                ]
+            }))
+            .map_err(|x| e(x.to_string()))?;
+        chart
+            .draw_series(stats.iter().enumerate().flat_map(|(k, b)| {
+                let x = k as f64;
+                [
+                    PathElement::new(vec![(x, b.q1), (x, b.p5)], line),
+                    PathElement::new(vec![(x, b.q3), (x, b.p95)], line),
+                    PathElement::new(vec![(x - w / 2.0, b.p5), (x + w / 2.0, b.p5)], line),
+                    PathElement::new(vec![(x - w / 2.0, b.p95), (x + w / 2.0, b.p95)], line),
+                ]
+            }))
+            .map_err(|x| e(x.to_string()))?
+            .label("whiskers: p5 and p95")
+            .legend(move |(a, b)| PathElement::new(vec![(a, b), (a + 16, b)], line));
+        let dot = RGBColor(200, 40, 40);
+        chart
+            .draw_series(stats.iter().enumerate().flat_map(|(k, b)| {
+                let x = k as f64;
+                [
+                    Circle::new((x, b.min), 4, dot.filled()),
+                    Circle::new((x, b.max), 4, dot.filled()),
+                ]
+            }))
+            .map_err(|x| e(x.to_string()))?
+            .label("minimum and maximum")
+            .legend(move |(a, b)| Circle::new((a + 8, b), 4, dot.filled()));
+        let mean = RGBColor(30, 120, 30);
+        chart
+            .draw_series(stats.iter().enumerate().map(|(k, b)| {
+                let x = k as f64;
+                let d = w / 3.0;
+                let h = (y1 - y0) * 0.012;
+                Polygon::new(
+                    vec![
+                        (x - d, b.mean),
+                        (x, b.mean + h),
+                        (x + d, b.mean),
+                        (x, b.mean - h),
+                    ],
+                    mean.filled(),
+                )
+            }))
+            .map_err(|x| e(x.to_string()))?
+            .label("mean")
+            .legend(move |(a, b)| {
+                Polygon::new(
+                    vec![(a + 2, b), (a + 8, b - 6), (a + 14, b), (a + 8, b + 6)],
+                    mean.filled(),
+                )
+            });
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 16))
+            .position(SeriesLabelPosition::UpperRight)
             .draw()
             .map_err(|x| e(x.to_string()))?;
         root.present().map_err(|x| e(x.to_string()))?;
