@@ -241,3 +241,63 @@ fn vector_of_the_wrong_length_for_the_robot() {
     let want = format!("{}:13:1: plant.q0: invalid length 6", f.display());
     assert!(err.contains(&want), "{err}");
 }
+
+/// `case` on the shipped small sweep file (disturbance terms, per-term uncertainty).
+fn small_case(name: &str, from: &str, to: &str, expect: &str) {
+    let d = scratch(name);
+    let text = std::fs::read_to_string(repo("scenarios/sweep_small.toml")).expect("read");
+    assert!(text.contains(from), "{from:?} not in the file");
+    let f = d.join("x.toml");
+    std::fs::write(&f, text.replacen(from, to, 1)).expect("write");
+    let err = fails(&f, &d.join("out"));
+    let want = format!("{}:{expect}", f.display());
+    assert!(err.contains(&want), "expected {want:?} in:\n{err}");
+}
+
+/// Inside an internally tagged table (`kind = "sinusoid"`), a wrong type names the key
+/// and the element, not the table's header.
+#[test]
+fn wrong_type_inside_an_internally_tagged_table() {
+    small_case(
+        "wrong-type-tagged",
+        "amplitude = [5.0, 3.0]",
+        "amplitude = [5.0, \"q\"]",
+        "15:19: plant.disturbance[0].amplitude[1]: invalid type: string \"q\", expected f64",
+    );
+    small_case(
+        "wrong-type-tagged-scalar",
+        "time = 2.0",
+        "time = \"t\"",
+        "20:1: plant.disturbance[1].time: invalid type: string \"t\", expected f64",
+    );
+}
+
+/// The model error's three forms each locate their own mistakes.
+#[test]
+fn bad_uncertainty_tables() {
+    let line = "uncertainty = { mass = -0.2, coriolis = -0.1, gravity = -0.2 }";
+    small_case(
+        "uncertainty-links-type",
+        line,
+        "uncertainty = { links = [\"x\", 0.1] }",
+        "10:26: plant.uncertainty.links[0]: invalid type: string \"x\", expected f64",
+    );
+    small_case(
+        "uncertainty-term-type",
+        line,
+        "uncertainty = { mass = -0.2, coriolis = true, gravity = 0.0 }",
+        "10:30: plant.uncertainty.coriolis: invalid type: boolean `true`, expected f64",
+    );
+    small_case(
+        "uncertainty-mixed",
+        line,
+        "uncertainty = { links = [0.1, 0.1], mass = 0.1 }",
+        "10:37: plant.uncertainty.mass: unknown key",
+    );
+    small_case(
+        "uncertainty-kind",
+        line,
+        "uncertainty = \"big\"",
+        "10:1: plant.uncertainty: expected a number (global α)",
+    );
+}

@@ -82,9 +82,10 @@ pub enum RobotSpec {
     },
 }
 
-/// The model error: global (one α for M, C, G), per term, or per link.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(untagged)]
+/// The model error: global (one α for M, C, G), per term, or per link. Read by
+/// [`uncertainty_spec`] (a number, a `{ mass, coriolis, gravity }` table or a `{ links }`
+/// table), so an error names the key inside it.
+#[derive(Debug, Clone)]
 pub enum UncertaintySpec {
     /// δM = δC = δG = α × nominal.
     Global(f64),
@@ -108,9 +109,9 @@ pub enum UncertaintySpec {
 /// The true plant: model error, disturbance, initial state.
 #[derive(Debug, Clone, Deserialize)]
 pub struct PlantSpec<const N: usize> {
-    /// Relative model error (Eq. 2).
-    #[serde(default = "no_uncertainty")]
-    pub uncertainty: UncertaintySpec,
+    /// Relative model error (Eq. 2), an [`UncertaintySpec`]; default 0.
+    #[serde(default)]
+    pub uncertainty: Option<Value>,
     /// q(0) (rad).
     pub q0: SVector<f64, N>,
     /// q̇(0) (rad/s), default 0.
@@ -121,8 +122,48 @@ pub struct PlantSpec<const N: usize> {
     pub disturbance: Vec<DisturbanceSpec<N>>,
 }
 
-fn no_uncertainty() -> UncertaintySpec {
-    UncertaintySpec::Global(0.0)
+/// The per-term table of [`UncertaintySpec::Terms`].
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TermsSpec {
+    mass: f64,
+    coriolis: f64,
+    gravity: f64,
+}
+
+/// The per-link table of [`UncertaintySpec::Links`].
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LinksSpec {
+    links: Vec<f64>,
+}
+
+/// Reads `plant.uncertainty`: absent (0), a number, `{ links = [...] }` or `{ mass,
+/// coriolis, gravity }`.
+fn uncertainty_spec(v: Option<&Value>) -> Result<UncertaintySpec, TreeError> {
+    let path = at("plant.uncertainty");
+    Ok(match v {
+        None => UncertaintySpec::Global(0.0),
+        Some(Value::Number(n)) => UncertaintySpec::Global(n.as_f64().unwrap_or(f64::NAN)),
+        Some(t @ Value::Object(m)) if m.contains_key("links") => {
+            let l: LinksSpec = from_tree(t, &path)?;
+            UncertaintySpec::Links { links: l.links }
+        }
+        Some(t @ Value::Object(_)) => {
+            let t: TermsSpec = from_tree(t, &path)?;
+            UncertaintySpec::Terms {
+                mass: t.mass,
+                coriolis: t.coriolis,
+                gravity: t.gravity,
+            }
+        }
+        Some(_) => {
+            return Err(TreeError::at(
+                path,
+                "expected a number (global α), { mass, coriolis, gravity } or { links = [...] }",
+            ));
+        }
+    })
 }
 
 /// One term of the disturbance d(t) (N·m per joint).
@@ -639,7 +680,7 @@ where
         u.map(|u| (u, model.clone()))
             .map_err(param("plant.uncertainty"))
     };
-    let (uncertainty, true_model) = match p.uncertainty {
+    let (uncertainty, true_model) = match uncertainty_spec(p.uncertainty.as_ref())? {
         UncertaintySpec::Global(a) => global(ModelUncertainty::uniform(a))?,
         UncertaintySpec::Terms {
             mass,

@@ -374,11 +374,18 @@ pub fn from_tree<T: DeserializeOwned>(value: &Value, prefix: &KeyPath) -> Result
         if let Some(rest) = message.strip_prefix("unknown field `") {
             // deny_unknown_fields (internally tagged tables): name the key itself.
             if let Some((key, expected)) = rest.split_once('`') {
-                segs.push(Seg::Key(key.to_string()));
+                // Plain structs name it in the path already; internally tagged ones not.
+                if segs.last() != Some(&Seg::Key(key.to_string())) {
+                    segs.push(Seg::Key(key.to_string()));
+                }
                 message = format!("unknown key{expected}");
             }
         } else if let Some(k) = key_of_value(value, &rel, &message) {
             segs.push(Seg::Key(k));
+        } else if let Some(inner) = get(value, &rel).and_then(|t| offending_value(t, &message)) {
+            // An internally tagged table is deserialised from a buffer, past which
+            // serde_path_to_error cannot follow: find the value the message names.
+            segs.extend(inner.0);
         }
         TreeError::at(KeyPath(segs), message)
     })
@@ -454,6 +461,70 @@ fn key_of_value(root: &Value, at: &KeyPath, message: &str) -> Option<String> {
         .map(|(k, _)| k)
         .collect();
     (hits.len() == 1).then(|| hits[0].clone())
+}
+
+/// Inside `table`, the one value that serde's "invalid type: …" / "invalid value: …"
+/// `message` describes (`string "x"`, `integer `-7``, `floating point `1.5``,
+/// `boolean `true``), as a path relative to `table`; `None` if there is not exactly one.
+fn offending_value(table: &Value, message: &str) -> Option<KeyPath> {
+    if !table.is_object() {
+        return None;
+    }
+    let what = message
+        .strip_prefix("invalid type: ")
+        .or_else(|| message.strip_prefix("invalid value: "))?;
+    let what = &what[..what.rfind(", expected")?];
+    let matches: Box<dyn Fn(&Value) -> bool> = if let Some(s) = what.strip_prefix("string ") {
+        let s: String = serde_json::from_str(s).ok()?;
+        Box::new(move |v| v.as_str() == Some(s.as_str()))
+    } else if let Some(n) = what.strip_prefix("integer `") {
+        let n: i128 = n.trim_end_matches('`').parse().ok()?;
+        Box::new(move |v| {
+            let as_int = v.as_i64().map(i128::from).or(v.as_u64().map(i128::from));
+            as_int == Some(n)
+        })
+    } else if let Some(x) = what.strip_prefix("floating point `") {
+        let x: f64 = x.trim_end_matches('`').parse().ok()?;
+        Box::new(move |v| v.is_f64() && v.as_f64() == Some(x))
+    } else if let Some(b) = what.strip_prefix("boolean `") {
+        let b = b.trim_end_matches('`') == "true";
+        Box::new(move |v| v.as_bool() == Some(b))
+    } else {
+        return None;
+    };
+    let mut hits = Vec::new();
+    find_values(table, &matches, &mut Vec::new(), &mut hits);
+    (hits.len() == 1).then(|| KeyPath(hits.swap_remove(0)))
+}
+
+/// Collects the paths of the values under `v` (not `v` itself) that `matches` accepts.
+fn find_values(
+    v: &Value,
+    matches: &dyn Fn(&Value) -> bool,
+    path: &mut Vec<Seg>,
+    hits: &mut Vec<Vec<Seg>>,
+) {
+    let mut visit = |seg: Seg, child: &Value, hits: &mut Vec<Vec<Seg>>| {
+        path.push(seg);
+        if matches(child) {
+            hits.push(path.clone());
+        }
+        find_values(child, matches, path, hits);
+        path.pop();
+    };
+    match v {
+        Value::Object(m) => {
+            for (k, child) in m {
+                visit(Seg::Key(k.clone()), child, hits);
+            }
+        }
+        Value::Array(a) => {
+            for (i, child) in a.iter().enumerate() {
+                visit(Seg::Index(i), child, hits);
+            }
+        }
+        _ => {}
+    }
 }
 
 fn ignored_path(p: &serde_ignored::Path<'_>) -> KeyPath {
