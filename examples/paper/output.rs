@@ -13,7 +13,7 @@
 //! found and removed by the next run on the same target (a directory's previous copy is
 //! put back if the kill came between the two renames). Writers of one parent directory
 //! take an exclusive lock on it (`flock`, Unix) for the write, so two runs never share a
-//! temporary name; elsewhere the lock is skipped.
+//! temporary name; elsewhere, or where the file system refuses `flock`, it is skipped.
 
 use std::fs;
 use std::io;
@@ -130,14 +130,16 @@ struct DirLock {
 }
 
 /// Locks `dir` (blocking until another writer of it is done). On Unix `flock` on the
-/// directory itself; elsewhere no lock.
+/// directory itself; elsewhere no lock. A file system without `flock` (some cluster file
+/// systems refuse it) leaves the directory unlocked rather than failing the run: only two
+/// runs writing the same target at the same moment could then clash.
 fn lock_dir(dir: &Path) -> Result<DirLock, IoError> {
     #[cfg(unix)]
     {
         let file =
             fs::File::open(dir).map_err(|e| IoError::new("open the output directory", dir, e))?;
-        file.lock()
-            .map_err(|e| IoError::new("lock the output directory", dir, e))?;
+        // Best effort: a refused lock is not worth failing the output for.
+        let _ = file.lock();
         Ok(DirLock { _file: file })
     }
     #[cfg(not(unix))]
