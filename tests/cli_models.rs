@@ -3,7 +3,7 @@
 
 mod cli_support;
 
-use cli_support::{bin, ok, repo, scratch};
+use cli_support::{bin, chain_urdf, ok, repo, scratch};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 
@@ -159,17 +159,7 @@ fn bad_link_errors() {
 #[test]
 fn a_thirteen_joint_urdf_is_refused() {
     let d = scratch("models-thirteen");
-    let mut xml = String::from(r#"<robot name="long"><link name="l0"/>"#);
-    for k in 1..=13 {
-        xml.push_str(&format!(
-            r#"<link name="l{k}"><inertial><mass value="1"/><origin xyz="0.1 0 0"/>
-            <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
-            <joint name="j{k}" type="revolute"><parent link="l{}"/><child link="l{k}"/>
-            <origin xyz="0.1 0 0"/><axis xyz="0 1 0"/></joint>"#,
-            k - 1
-        ));
-    }
-    xml.push_str("</robot>");
+    let xml = chain_urdf(13);
     let urdf = d.join("long.urdf");
     std::fs::write(&urdf, xml).unwrap();
     let names: Vec<String> = (1..=13).map(|k| format!("\"j{k}\"")).collect();

@@ -10,18 +10,9 @@ mod cli_support;
 #[path = "../examples/paper/output.rs"]
 mod output;
 
-use cli_support::{bin, ok, repo, scratch};
+use cli_support::{bin, chain_urdf, entries, ok, repo, scratch};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
-
-fn entries(dir: &Path) -> Vec<String> {
-    let mut names: Vec<String> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    names.sort();
-    names
-}
 
 /// Runs `cmd`, expects exit code 1 and `expect` in stderr.
 fn refused(cmd: &mut Command, expect: &str) {
@@ -286,17 +277,7 @@ fn dynamics_input_bounds() {
         "larger than the limit of 33554432 bytes",
     );
     // A robot of more moving joints than the cap (64).
-    let mut xml = String::from(r#"<robot name="long"><link name="l0"/>"#);
-    for k in 1..=65 {
-        xml.push_str(&format!(
-            r#"<link name="l{k}"><inertial><mass value="1"/><origin xyz="0.1 0 0"/>
-            <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
-            <joint name="j{k}" type="revolute"><parent link="l{}"/><child link="l{k}"/>
-            <origin xyz="0.1 0 0"/><axis xyz="0 0 1"/></joint>"#,
-            k - 1
-        ));
-    }
-    xml.push_str("</robot>");
+    let xml = chain_urdf(65);
     let urdf = d.join("long.urdf");
     std::fs::write(&urdf, xml).unwrap();
     let mut c = bin();

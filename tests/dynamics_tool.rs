@@ -10,21 +10,12 @@ mod pinocchio_reference;
 #[path = "../src/bin/slidemode/states.rs"]
 mod states;
 
-use cli_support::{bin, scratch};
+use cli_support::{bin, entries, scratch};
 use pinocchio_reference::{MODELS, extras_path, flat, json_path, load, max_rel_err, urdf_path};
 use serde_json::Value;
 use states::{StatesError, parse_states};
 use std::path::Path;
 use std::process::Output;
-
-fn entries(dir: &Path) -> Vec<String> {
-    let mut names: Vec<String> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    names.sort();
-    names
-}
 
 fn run_tool(urdf: &Path, states: &Path, out: &Path) -> Output {
     bin()
