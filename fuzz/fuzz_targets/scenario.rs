@@ -7,8 +7,17 @@ use std::path::Path;
 
 // The command's own modules, as the binary compiles them.
 #[allow(dead_code)]
+#[path = "../../examples/paper/output.rs"]
+mod output;
+#[allow(dead_code)]
+#[path = "../../src/bin/slidemode/plot.rs"]
+mod plot;
+#[allow(dead_code)]
 #[path = "../../src/bin/slidemode/rng.rs"]
 mod rng;
+#[allow(dead_code)]
+#[path = "../../src/bin/slidemode/run_cmd.rs"]
+mod run_cmd;
 #[allow(dead_code)]
 #[path = "../../src/bin/slidemode/scenario.rs"]
 mod scenario;
