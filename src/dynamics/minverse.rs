@@ -3,7 +3,7 @@
 use super::chain::{Body, SerialChain, world_axis, world_placements};
 use super::error::{DynamicsError, check_finite};
 use super::spatial::{ArticulatedInertia, Force, Motion, Transform};
-use super::storage::{Stack, Storage};
+use super::storage::Storage;
 use crate::scalar::Real;
 use nalgebra::{SMatrix, SVector};
 
@@ -64,9 +64,24 @@ pub fn inverse_mass_matrix<T: Real, const N: usize>(
     q: &SVector<T, N>,
 ) -> Result<SMatrix<T, N, N>, DynamicsError> {
     check_finite(&[("q", q.as_slice())])?;
-    let mut d = MinverseData::<T, Stack<N>>::new(N);
+    let mut o = [Transform::identity(); N];
+    let mut axes = [Motion::zero(); N];
+    let mut ia = [ArticulatedInertia::zero(); N];
+    let mut u_axis = [Force::zero(); N];
+    let mut inv_d = [T::zero(); N];
+    let mut f = [[Force::zero(); N]; N];
+    let mut p = [[Motion::zero(); N]; N];
+    let bufs = MinverseBufs {
+        o: &mut o,
+        axes: &mut axes,
+        ia: &mut ia,
+        u_axis: &mut u_axis,
+        inv_d: &mut inv_d,
+        f: f.as_flattened_mut(),
+        p: p.as_flattened_mut(),
+    };
     let mut m = SMatrix::<T, N, N>::zeros();
-    minverse_into(chain.bodies(), &mut d, q.as_slice(), m.as_mut_slice())?;
+    minverse_core(chain.bodies(), bufs, q.as_slice(), m.as_mut_slice())?;
     Ok(m)
 }
 
@@ -78,10 +93,48 @@ pub(crate) fn minverse_into<T: Real, S: Storage>(
     q: &[T],
     minv: &mut [T],
 ) -> Result<(), DynamicsError> {
+    let bufs = MinverseBufs {
+        o: d.o.as_mut(),
+        axes: d.axes.as_mut(),
+        ia: d.ia.as_mut(),
+        u_axis: d.u_axis.as_mut(),
+        inv_d: d.inv_d.as_mut(),
+        f: d.f.as_mut(),
+        p: d.p.as_mut(),
+    };
+    minverse_core(bodies, bufs, q, minv)
+}
+
+/// [`MinverseData`]'s buffers, borrowed: the fixed path lends it locals of its own frame
+/// (no workspace struct to build and move), the run-time path its `Workspace`.
+pub(crate) struct MinverseBufs<'a, T: Real> {
+    pub(crate) o: &'a mut [Transform<T>],
+    pub(crate) axes: &'a mut [Motion<T>],
+    pub(crate) ia: &'a mut [ArticulatedInertia<T>],
+    pub(crate) u_axis: &'a mut [Force<T>],
+    pub(crate) inv_d: &'a mut [T],
+    pub(crate) f: &'a mut [Force<T>],
+    pub(crate) p: &'a mut [Motion<T>],
+}
+
+/// M⁻¹ into the column-major `minv`, on borrowed buffers.
+#[inline(always)]
+pub(crate) fn minverse_core<T: Real>(
+    bodies: &[Body<T>],
+    d: MinverseBufs<'_, T>,
+    q: &[T],
+    minv: &mut [T],
+) -> Result<(), DynamicsError> {
     let n = bodies.len();
-    let (o, axes, ia) = (d.o.as_mut(), d.axes.as_mut(), d.ia.as_mut());
-    let (u_axis, inv_d) = (d.u_axis.as_mut(), d.inv_d.as_mut());
-    let (fc, pc) = (d.f.as_mut(), d.p.as_mut());
+    let MinverseBufs {
+        o,
+        axes,
+        ia,
+        u_axis,
+        inv_d,
+        f: fc,
+        p: pc,
+    } = d;
     world_placements(bodies, q, o);
     for i in 0..n {
         let b = &bodies[i];
