@@ -2,7 +2,7 @@
 
 use super::chain::{Body, SerialChain};
 use super::error::{DynamicsError, check_finite};
-use super::minverse::{MinverseData, minverse_into};
+use super::minverse::{MinverseBufs, minverse_core, with_stack_bufs};
 use super::rnea::{RneaData, rnea_into};
 use super::spatial::{Force, Motion};
 use super::storage::{Stack, Storage};
@@ -42,11 +42,10 @@ impl<T: Real, S: Storage> RneaDerivativesData<T, S> {
     }
 }
 
-/// The ABA derivatives' workspace.
+/// The ABA derivatives' workspace, less M⁻¹'s (lent apart, see [`aba_derivatives_into`]).
 pub(crate) struct AbaDerivativesData<T: Real, S: Storage> {
     pub(crate) nle: S::Buf<T>,
     pub(crate) rnea: RneaDerivativesData<T, S>,
-    pub(crate) minverse: MinverseData<T, S>,
 }
 
 impl<T: Real, S: Storage> AbaDerivativesData<T, S> {
@@ -55,7 +54,6 @@ impl<T: Real, S: Storage> AbaDerivativesData<T, S> {
         Self {
             nle: S::buf(n, T::zero()),
             rnea: RneaDerivativesData::new(n),
-            minverse: MinverseData::new(n),
         }
     }
 }
@@ -131,20 +129,23 @@ pub fn aba_derivatives<T: Real, const N: usize>(
     let mut minv = SMatrix::<T, N, N>::zeros();
     let (mut tq, mut tv) = (SMatrix::<T, N, N>::zeros(), SMatrix::<T, N, N>::zeros());
     let (mut dq, mut dv) = (SMatrix::<T, N, N>::zeros(), SMatrix::<T, N, N>::zeros());
-    aba_derivatives_into(
-        chain.bodies(),
-        &chain.gravity,
-        &mut d,
-        [q.as_slice(), qd.as_slice(), tau.as_slice()],
-        AbaDerivativesOut {
-            ddq: ddq.as_mut_slice(),
-            minv: minv.as_mut_slice(),
-            dtau_dq: tq.as_mut_slice(),
-            dtau_dv: tv.as_mut_slice(),
-            dddq_dq: dq.as_mut_slice(),
-            dddq_dv: dv.as_mut_slice(),
-        },
-    )?;
+    with_stack_bufs::<T, N, _>(|minverse| {
+        aba_derivatives_into(
+            chain.bodies(),
+            &chain.gravity,
+            &mut d,
+            minverse,
+            [q.as_slice(), qd.as_slice(), tau.as_slice()],
+            AbaDerivativesOut {
+                ddq: ddq.as_mut_slice(),
+                minv: minv.as_mut_slice(),
+                dtau_dq: tq.as_mut_slice(),
+                dtau_dv: tv.as_mut_slice(),
+                dddq_dq: dq.as_mut_slice(),
+                dddq_dv: dv.as_mut_slice(),
+            },
+        )
+    })?;
     Ok((dq, dv))
 }
 
@@ -159,12 +160,13 @@ pub(crate) struct AbaDerivativesOut<'a, T> {
     pub(crate) dddq_dv: &'a mut [T],
 }
 
-/// ABA derivatives; `input` = [q, q̇, τ].
+/// ABA derivatives; `input` = [q, q̇, τ], `minverse` M⁻¹'s buffers.
 #[inline]
 pub(crate) fn aba_derivatives_into<T: Real, S: Storage>(
     bodies: &[Body<T>],
     gravity: &Vector3<T>,
     d: &mut AbaDerivativesData<T, S>,
+    minverse: MinverseBufs<'_, T>,
     input: [&[T]; 3],
     out: AbaDerivativesOut<'_, T>,
 ) -> Result<(), DynamicsError> {
@@ -172,7 +174,7 @@ pub(crate) fn aba_derivatives_into<T: Real, S: Storage>(
     let n = bodies.len();
     // q̈ = M⁻¹ (τ − nle): one RNEA and a product instead of a separate ABA, as M⁻¹ is
     // needed anyway.
-    minverse_into(bodies, &mut d.minverse, q, out.minv)?;
+    minverse_core(bodies, minverse, q, out.minv)?;
     let nle = d.nle.as_mut();
     rnea_into(bodies, gravity, &mut d.rnea.rnea, q, qd, None, nle);
     for (r, &t) in nle.iter_mut().zip(tau) {

@@ -35,6 +35,20 @@ impl<T: Real, S: Storage> MinverseData<T, S> {
             p: S::square(n, Motion::zero()),
         }
     }
+
+    /// The buffers, lent.
+    #[inline(always)]
+    pub(crate) fn bufs(&mut self) -> MinverseBufs<'_, T> {
+        MinverseBufs {
+            o: self.o.as_mut(),
+            axes: self.axes.as_mut(),
+            ia: self.ia.as_mut(),
+            u_axis: self.u_axis.as_mut(),
+            inv_d: self.inv_d.as_mut(),
+            f: self.f.as_mut(),
+            p: self.p.as_mut(),
+        }
+    }
 }
 
 /// The inverse of the joint-space inertia matrix, M(q)⁻¹ (N×N, symmetric, armature
@@ -64,24 +78,10 @@ pub fn inverse_mass_matrix<T: Real, const N: usize>(
     q: &SVector<T, N>,
 ) -> Result<SMatrix<T, N, N>, DynamicsError> {
     check_finite(&[("q", q.as_slice())])?;
-    let mut o = [Transform::identity(); N];
-    let mut axes = [Motion::zero(); N];
-    let mut ia = [ArticulatedInertia::zero(); N];
-    let mut u_axis = [Force::zero(); N];
-    let mut inv_d = [T::zero(); N];
-    let mut f = [[Force::zero(); N]; N];
-    let mut p = [[Motion::zero(); N]; N];
-    let bufs = MinverseBufs {
-        o: &mut o,
-        axes: &mut axes,
-        ia: &mut ia,
-        u_axis: &mut u_axis,
-        inv_d: &mut inv_d,
-        f: f.as_flattened_mut(),
-        p: p.as_flattened_mut(),
-    };
     let mut m = SMatrix::<T, N, N>::zeros();
-    minverse_core(chain.bodies(), bufs, q.as_slice(), m.as_mut_slice())?;
+    with_stack_bufs::<T, N, _>(|bufs| {
+        minverse_core(chain.bodies(), bufs, q.as_slice(), m.as_mut_slice())
+    })?;
     Ok(m)
 }
 
@@ -93,16 +93,7 @@ pub(crate) fn minverse_into<T: Real, S: Storage>(
     q: &[T],
     minv: &mut [T],
 ) -> Result<(), DynamicsError> {
-    let bufs = MinverseBufs {
-        o: d.o.as_mut(),
-        axes: d.axes.as_mut(),
-        ia: d.ia.as_mut(),
-        u_axis: d.u_axis.as_mut(),
-        inv_d: d.inv_d.as_mut(),
-        f: d.f.as_mut(),
-        p: d.p.as_mut(),
-    };
-    minverse_core(bodies, bufs, q, minv)
+    minverse_core(bodies, d.bufs(), q, minv)
 }
 
 /// [`MinverseData`]'s buffers, borrowed: the fixed path lends it locals of its own frame
@@ -115,6 +106,31 @@ pub(crate) struct MinverseBufs<'a, T: Real> {
     pub(crate) inv_d: &'a mut [T],
     pub(crate) f: &'a mut [Force<T>],
     pub(crate) p: &'a mut [Motion<T>],
+}
+
+/// Runs `f` on [`MinverseBufs`] lent from arrays local to this call: the fixed path's
+/// workspace, built where it is used (a workspace struct returned by value is built and
+/// then copied, ~7 KB for the Panda's N × N force and motion buffers).
+#[inline(always)]
+pub(crate) fn with_stack_bufs<T: Real, const N: usize, R>(
+    f: impl FnOnce(MinverseBufs<'_, T>) -> R,
+) -> R {
+    let mut o = [Transform::identity(); N];
+    let mut axes = [Motion::zero(); N];
+    let mut ia = [ArticulatedInertia::zero(); N];
+    let mut u_axis = [Force::zero(); N];
+    let mut inv_d = [T::zero(); N];
+    let mut fc = [[Force::zero(); N]; N];
+    let mut pc = [[Motion::zero(); N]; N];
+    f(MinverseBufs {
+        o: &mut o,
+        axes: &mut axes,
+        ia: &mut ia,
+        u_axis: &mut u_axis,
+        inv_d: &mut inv_d,
+        f: fc.as_flattened_mut(),
+        p: pc.as_flattened_mut(),
+    })
 }
 
 /// M⁻¹ into the column-major `minv`, on borrowed buffers.

@@ -293,6 +293,7 @@ impl<T: Real> DynamicChain<T> {
             self.bodies(),
             &self.gravity,
             &mut ws.aba_derivatives,
+            ws.minverse.bufs(),
             [q, qd, tau],
             AbaDerivativesOut {
                 ddq: ws.ad_ddq.as_mut_slice(),
