@@ -42,9 +42,19 @@ fn skew_anticommutator<T: Real>(a: &Vector3<T>, b: &Vector3<T>) -> Matrix3<T> {
     )
 }
 
-/// R S Rᵀ − (u×p× + p×u×) for a symmetric S, computing the six entries of the
-/// symmetric result only: with A = R S, entry (i, j) is A_i·R_j − (u_i p_j + p_i u_j)
-/// + 2 δ_ij (u·p) (A_i, R_j rows).
+/// R S Rᵀ − (u×p× + p×u×) for a symmetric S and a rotation R, computing the six entries
+/// of the symmetric result only, with the decomposition Pinocchio's `Symmetric3::rotate`
+/// uses (28 multiplications for R S Rᵀ instead of 45): with S = [[a, b, d], [b, c, e],
+/// [d, e, f]],
+///
+/// S = f 1 + L [e₀ e₁]ᵀ + w×,  L = [[a − f, b], [b, c − f], [2d, 2e]],  w = (−e, d, 0),
+///
+/// so R S Rᵀ = f 1 + (R L)(R [e₀ e₁])ᵀ + (R w)× (R w× Rᵀ = (R w)× for a rotation). Only
+/// rows 1 and 2 of R L are formed; the (0, 0) entry follows from the trace, a + c + f.
+/// Then entry (i, j) of the anticommutator is u_i p_j + p_i u_j − 2 δ_ij (u·p).
+///
+/// Assumption: R orthonormal with det R = +1 (the validator admits |RᵀR − 1| ≤ 1e-9; the
+/// joint transforms are products of such placements and exact z rotations).
 #[inline(always)]
 fn congruence_minus_anticommutator<T: Real>(
     r: &Matrix3<T>,
@@ -52,23 +62,32 @@ fn congruence_minus_anticommutator<T: Real>(
     u: &Vector3<T>,
     p: &Vector3<T>,
 ) -> Matrix3<T> {
-    let a = r * s;
-    let two_d = (u.dot(p)) * (T::one() + T::one());
-    let e = |i: usize, j: usize| {
-        a[(i, 0)] * r[(j, 0)] + a[(i, 1)] * r[(j, 1)] + a[(i, 2)] * r[(j, 2)]
-            - (u[i] * p[j] + p[i] * u[j])
-    };
-    let (m01, m02, m12) = (e(0, 1), e(0, 2), e(1, 2));
+    let (a, b, c) = (s[(0, 0)], s[(0, 1)], s[(1, 1)]);
+    let (d, e, f) = (s[(0, 2)], s[(1, 2)], s[(2, 2)]);
+    let l = [[a - f, b], [b, c - f], [d + d, e + e]];
+    // Y = rows 1, 2 of R L.
+    let y = |i: usize, k: usize| r[(i, 0)] * l[0][k] + r[(i, 1)] * l[1][k] + r[(i, 2)] * l[2][k];
+    let (y10, y11, y20, y21) = (y(1, 0), y(1, 1), y(2, 0), y(2, 1));
+    // R w.
+    let rw = |i: usize| r[(i, 1)] * d - r[(i, 0)] * e;
+    let two_d = u.dot(p) * (T::one() + T::one());
+    let ac = |i: usize, j: usize| u[i] * p[j] + p[i] * u[j];
+    let s11 = y10 * r[(1, 0)] + y11 * r[(1, 1)] + f;
+    let s22 = y20 * r[(2, 0)] + y21 * r[(2, 1)] + f;
+    let s00 = a + c + f - s11 - s22;
+    let m10 = y10 * r[(0, 0)] + y11 * r[(0, 1)] + rw(2) - ac(1, 0);
+    let m20 = y20 * r[(0, 0)] + y21 * r[(0, 1)] - rw(1) - ac(2, 0);
+    let m21 = y20 * r[(1, 0)] + y21 * r[(1, 1)] + rw(0) - ac(2, 1);
     Matrix3::new(
-        e(0, 0) + two_d,
-        m01,
-        m02,
-        m01,
-        e(1, 1) + two_d,
-        m12,
-        m02,
-        m12,
-        e(2, 2) + two_d,
+        s00 - ac(0, 0) + two_d,
+        m10,
+        m20,
+        m10,
+        s11 - ac(1, 1) + two_d,
+        m21,
+        m20,
+        m21,
+        s22 - ac(2, 2) + two_d,
     )
 }
 
