@@ -1,6 +1,7 @@
 //! The joint-space mass matrix M(q) by the composite-rigid-body algorithm (CRBA).
 
 use super::chain::{Body, SerialChain, joint_transforms};
+use super::description::JointType;
 use super::rnea::{RneaData, newton_euler};
 use super::spatial::{RigidInertia, Transform};
 use super::storage::{Stack, Storage};
@@ -119,8 +120,86 @@ pub(crate) fn composite_rigid_body<T: Real>(
             k = j;
         }
         if let Some(p) = b.parent {
-            let to_parent = composite[i].transformed(&x[i]);
-            composite[p] += to_parent;
+            let parent = &bodies[p];
+            if parent.parent.is_some() {
+                let to_parent = composite[i].transformed(&x[i]);
+                composite[p] += to_parent;
+            } else {
+                // A root's composite inertia enters M only through M_pp = S_pᵀ I_p^c S_p:
+                // I_O(2, 2) for a revolute joint, m for a prismatic one; only that entry
+                // is accumulated (the rest of `composite[p]` is not read).
+                let ci = &composite[i];
+                match parent.joint {
+                    JointType::Revolute => {
+                        let zz = ci.transformed_zz(&x[i]);
+                        composite[p].rotational[(2, 2)] += zz;
+                    }
+                    JointType::Prismatic => {
+                        let m = ci.mass;
+                        composite[p].mass += m;
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::crba;
+    use crate::dynamics::{BodyDescription, ChainDescription, SerialChain, inverse_mass_matrix};
+    use nalgebra::{SMatrix, SVector};
+
+    /// A 3-body chain whose root joint is prismatic or revolute (the root is the one body
+    /// whose composite inertia CRBA accumulates only in part), with offset placements
+    /// and centres of mass.
+    fn chain(root_prismatic: bool) -> SerialChain<f64, 3> {
+        let axis = [0.36, 0.48, 0.8]; // unit: 0.1296 + 0.2304 + 0.64 = 1
+        let root = if root_prismatic {
+            BodyDescription::prismatic("b0", None, axis)
+        } else {
+            BodyDescription::revolute("b0", None, axis)
+        };
+        // A rotation of 90° about x: (x, y, z) ↦ (x, −z, y).
+        let rx = [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]];
+        let diag = |a: f64, b: f64, c: f64| [[a, 0.0, 0.0], [0.0, b, 0.0], [0.0, 0.0, c]];
+        let bodies = vec![
+            root.with_inertia(2.0, [0.1, 0.0, 0.05], diag(0.02, 0.03, 0.04))
+                .with_armature(0.01),
+            BodyDescription::revolute("b1", Some(0), [0.0, 1.0, 0.0])
+                .with_placement(rx, [0.2, 0.1, 0.3])
+                .with_inertia(1.5, [0.0, 0.2, -0.1], diag(0.05, 0.01, 0.05)),
+            BodyDescription::revolute("b2", Some(1), [1.0, 0.0, 0.0])
+                .with_placement(rx, [0.0, 0.4, 0.0])
+                .with_inertia(0.7, [0.15, 0.0, 0.0], diag(0.01, 0.02, 0.02)),
+        ];
+        let desc = ChainDescription {
+            name: "root test".into(),
+            bodies,
+            gravity: [0.0, 0.0, -9.81],
+        };
+        SerialChain::from_description(&desc).unwrap()
+    }
+
+    #[test]
+    fn root_entry_is_the_total_mass_for_a_prismatic_root_and_m_inverts_minv() {
+        let q = SVector::<f64, 3>::new(0.3, -0.7, 1.1);
+        for prismatic in [true, false] {
+            let c = chain(prismatic);
+            let m = crba(&c, &q);
+            if prismatic {
+                // The whole chain translates rigidly along the root axis: M_00 = Σ m + J_0
+                // = 2 + 1.5 + 0.7 + 0.01.
+                assert!((m[(0, 0)] - 4.21).abs() < 1e-14, "M_00 = {}", m[(0, 0)]);
+            }
+            // M⁻¹ by the articulated-body recursion (no CRBA inside) inverts M.
+            let err = (inverse_mass_matrix(&c, &q).unwrap() * m - SMatrix::<f64, 3, 3>::identity())
+                .abs()
+                .max();
+            assert!(
+                err < 1e-12,
+                "prismatic root {prismatic}: |M⁻¹ M − 1| = {err:e}"
+            );
         }
     }
 }

@@ -386,6 +386,20 @@ impl<T: Real> RigidInertia<T> {
         }
     }
 
+    /// Entry (2, 2) of the rotational inertia of [`transformed`](Self::transformed),
+    /// alone: with u = R h + (m/2) p and R₂ the last row of R,
+    /// I_O,A(2, 2) = R₂ I_O R₂ᵀ − 2 u_z p_z + 2 (u·p) = R₂ I_O R₂ᵀ + 2 (u_x p_x + u_y p_y).
+    #[inline(always)]
+    pub fn transformed_zz(&self, x: &Transform<T>) -> T {
+        let r2 = x.rotation.row(2).transpose();
+        let p = &x.translation;
+        let half_m = self.mass / (T::one() + T::one());
+        let ux = x.rotation.row(0).transpose().dot(&self.first_moment) + p.x * half_m;
+        let uy = x.rotation.row(1).transpose().dot(&self.first_moment) + p.y * half_m;
+        let d = ux * p.x + uy * p.y;
+        r2.dot(&(self.rotational * r2)) + d + d
+    }
+
     /// The time derivative of this inertia (expressed in a fixed frame) when the body
     /// moves with spatial velocity `v` = (ω, ν) in that frame:
     /// d𝐈/dt = v ×* 𝐈 − 𝐈 v× (Featherstone 2008, ch. 2; Pinocchio's `Inertia::variation`).
