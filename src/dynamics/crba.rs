@@ -82,14 +82,26 @@ pub(crate) fn crba_into<T: Real, S: Storage>(
     q: &[T],
     m: &mut [T],
 ) {
-    joint_transforms(bodies, q, d.x.as_mut());
+    non_root_transforms(bodies, q, d.x.as_mut());
     m.fill(T::zero());
     composite_rigid_body(bodies, d.x.as_ref(), d.composite.as_mut(), m);
 }
 
-/// Table 6.2 of Featherstone (2008) from the joint transforms ^λX_i(q), into the
-/// column-major `m`, which must be zero on entry (the entries of bodies on different
-/// branches are not written).
+/// ^λX_i(q) for the bodies that have a parent, into `x`: CRBA reads no root's transform
+/// (a root's composite inertia goes nowhere and the ancestor walk stops at it), so the
+/// roots' `sin_cos` is skipped; their entries of `x` are left as they are.
+#[inline(always)]
+fn non_root_transforms<T: Real>(bodies: &[Body<T>], q: &[T], x: &mut [Transform<T>]) {
+    for ((x, b), &q) in x.iter_mut().zip(bodies).zip(q) {
+        if b.parent.is_some() {
+            *x = b.joint_transform(q);
+        }
+    }
+}
+
+/// Table 6.2 of Featherstone (2008) from the joint transforms ^λX_i(q) (the roots' are
+/// not read), into the column-major `m`, which must be zero on entry (the entries of
+/// bodies on different branches are not written).
 #[inline(always)]
 pub(crate) fn composite_rigid_body<T: Real>(
     bodies: &[Body<T>],
