@@ -53,8 +53,10 @@ fn skew_anticommutator<T: Real>(a: &Vector3<T>, b: &Vector3<T>) -> Matrix3<T> {
 /// rows 1 and 2 of R L are formed; the (0, 0) entry follows from the trace, a + c + f.
 /// Then entry (i, j) of the anticommutator is u_i p_j + p_i u_j − 2 δ_ij (u·p).
 ///
-/// Assumption: R orthonormal with det R = +1 (the validator admits |RᵀR − 1| ≤ 1e-9; the
-/// joint transforms are products of such placements and exact z rotations).
+/// Assumption: R orthonormal with det R = +1. The validator admits placement rotations
+/// with |RᵀR − 1| ≤ 1e-9; for such an R the result differs from the plain product R S Rᵀ
+/// by O(|RᵀR − 1| · |S|) (as Pinocchio's does), and by rounding only for an R orthonormal to
+/// machine precision (rotations built from angles, as URDF's rpy and the joint's Rz(q)).
 #[inline(always)]
 fn congruence_minus_anticommutator<T: Real>(
     r: &Matrix3<T>,
