@@ -392,7 +392,7 @@ impl<T: Real> RigidInertia<T> {
     /// alone: with u = R h + (m/2) p and R₂ the last row of R,
     /// I_O,A(2, 2) = R₂ I_O R₂ᵀ − 2 u_z p_z + 2 (u·p) = R₂ I_O R₂ᵀ + 2 (u_x p_x + u_y p_y).
     #[inline(always)]
-    pub fn transformed_zz(&self, x: &Transform<T>) -> T {
+    pub(crate) fn transformed_zz(&self, x: &Transform<T>) -> T {
         let r2 = x.rotation.row(2).transpose();
         let p = &x.translation;
         let half_m = self.mass / (T::one() + T::one());
