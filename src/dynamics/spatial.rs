@@ -42,9 +42,21 @@ fn skew_anticommutator<T: Real>(a: &Vector3<T>, b: &Vector3<T>) -> Matrix3<T> {
     )
 }
 
-/// R S Rᵀ − (u×p× + p×u×) for a symmetric S, computing the six entries of the
-/// symmetric result only: with A = R S, entry (i, j) is A_i·R_j − (u_i p_j + p_i u_j)
-/// + 2 δ_ij (u·p) (A_i, R_j rows).
+/// R S Rᵀ − (u×p× + p×u×) for a symmetric S and a rotation R, computing the six entries
+/// of the symmetric result only, with the decomposition Pinocchio's `Symmetric3::rotate`
+/// uses (28 multiplications for R S Rᵀ instead of 45): with S = [[a, b, d], [b, c, e],
+/// [d, e, f]],
+///
+/// S = f 1 + L [e₀ e₁]ᵀ + w×,  L = [[a − f, b], [b, c − f], [2d, 2e]],  w = (−e, d, 0),
+///
+/// so R S Rᵀ = f 1 + (R L)(R [e₀ e₁])ᵀ + (R w)× (R w× Rᵀ = (R w)× for a rotation). Only
+/// rows 1 and 2 of R L are formed; the (0, 0) entry follows from the trace, a + c + f.
+/// Then entry (i, j) of the anticommutator is u_i p_j + p_i u_j − 2 δ_ij (u·p).
+///
+/// Assumption: R orthonormal with det R = +1. The validator admits placement rotations
+/// with |RᵀR − 1| ≤ 1e-9; for such an R the result differs from the plain product R S Rᵀ
+/// by O(|RᵀR − 1| · |S|) (as Pinocchio's does), and by rounding only for an R orthonormal to
+/// machine precision (rotations built from angles, as URDF's rpy and the joint's Rz(q)).
 #[inline(always)]
 fn congruence_minus_anticommutator<T: Real>(
     r: &Matrix3<T>,
@@ -52,23 +64,32 @@ fn congruence_minus_anticommutator<T: Real>(
     u: &Vector3<T>,
     p: &Vector3<T>,
 ) -> Matrix3<T> {
-    let a = r * s;
-    let two_d = (u.dot(p)) * (T::one() + T::one());
-    let e = |i: usize, j: usize| {
-        a[(i, 0)] * r[(j, 0)] + a[(i, 1)] * r[(j, 1)] + a[(i, 2)] * r[(j, 2)]
-            - (u[i] * p[j] + p[i] * u[j])
-    };
-    let (m01, m02, m12) = (e(0, 1), e(0, 2), e(1, 2));
+    let (a, b, c) = (s[(0, 0)], s[(0, 1)], s[(1, 1)]);
+    let (d, e, f) = (s[(0, 2)], s[(1, 2)], s[(2, 2)]);
+    let l = [[a - f, b], [b, c - f], [d + d, e + e]];
+    // Y = rows 1, 2 of R L.
+    let y = |i: usize, k: usize| r[(i, 0)] * l[0][k] + r[(i, 1)] * l[1][k] + r[(i, 2)] * l[2][k];
+    let (y10, y11, y20, y21) = (y(1, 0), y(1, 1), y(2, 0), y(2, 1));
+    // R w.
+    let rw = |i: usize| r[(i, 1)] * d - r[(i, 0)] * e;
+    let two_d = u.dot(p) * (T::one() + T::one());
+    let ac = |i: usize, j: usize| u[i] * p[j] + p[i] * u[j];
+    let s11 = y10 * r[(1, 0)] + y11 * r[(1, 1)] + f;
+    let s22 = y20 * r[(2, 0)] + y21 * r[(2, 1)] + f;
+    let s00 = a + c + f - s11 - s22;
+    let m10 = y10 * r[(0, 0)] + y11 * r[(0, 1)] + rw(2) - ac(1, 0);
+    let m20 = y20 * r[(0, 0)] + y21 * r[(0, 1)] - rw(1) - ac(2, 0);
+    let m21 = y20 * r[(1, 0)] + y21 * r[(1, 1)] + rw(0) - ac(2, 1);
     Matrix3::new(
-        e(0, 0) + two_d,
-        m01,
-        m02,
-        m01,
-        e(1, 1) + two_d,
-        m12,
-        m02,
-        m12,
-        e(2, 2) + two_d,
+        s00 - ac(0, 0) + two_d,
+        m10,
+        m20,
+        m10,
+        s11 - ac(1, 1) + two_d,
+        m21,
+        m20,
+        m21,
+        s22 - ac(2, 2) + two_d,
     )
 }
 
@@ -365,6 +386,20 @@ impl<T: Real> RigidInertia<T> {
             first_moment: hr + p * self.mass,
             rotational: congruence_minus_anticommutator(r, &self.rotational, &u, p),
         }
+    }
+
+    /// Entry (2, 2) of the rotational inertia of [`transformed`](Self::transformed),
+    /// alone: with u = R h + (m/2) p and R₂ the last row of R,
+    /// I_O,A(2, 2) = R₂ I_O R₂ᵀ − 2 u_z p_z + 2 (u·p) = R₂ I_O R₂ᵀ + 2 (u_x p_x + u_y p_y).
+    #[inline(always)]
+    pub(crate) fn transformed_zz(&self, x: &Transform<T>) -> T {
+        let r2 = x.rotation.row(2).transpose();
+        let p = &x.translation;
+        let half_m = self.mass / (T::one() + T::one());
+        let ux = x.rotation.row(0).transpose().dot(&self.first_moment) + p.x * half_m;
+        let uy = x.rotation.row(1).transpose().dot(&self.first_moment) + p.y * half_m;
+        let d = ux * p.x + uy * p.y;
+        r2.dot(&(self.rotational * r2)) + d + d
     }
 
     /// The time derivative of this inertia (expressed in a fixed frame) when the body
