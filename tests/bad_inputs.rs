@@ -108,6 +108,13 @@ fn runs_too_long_too_large_or_of_no_step_are_refused_at_construction() {
         max_step: 0.1,
     };
     assert!(SimConfig::new(1e9, 1.0, Integrator::DormandPrince(tol)).is_err());
+    // An infinite horizon (unbounded memory once) and a NaN step (one sample, Ok) are
+    // refused by name.
+    assert_eq!(
+        SimConfig::rk4(f64::INFINITY, 1e-3).unwrap_err().name,
+        "t_final"
+    );
+    assert_eq!(SimConfig::rk4(20.0, f64::NAN).unwrap_err().name, "step");
     // One step longer than the horizon is one step, capped at t_final.
     assert!(SimConfig::rk4(1.0, 1.5).is_ok());
 }
