@@ -171,6 +171,37 @@ mod tests {
     }
 
     #[test]
+    fn skipped_constructs_end_where_they_end() {
+        // Each construct after a prefix, then 70 levels: the scan must resume right after
+        // the construct (not skip the rest of the document) and find the depth.
+        let pieces = [
+            "<!-- c -->",
+            "<![CDATA[ d ]]>",
+            "<?pi x?>",
+            "<!DOCTYPE r [<!ELEMENT a ANY>]>",
+            "<!DOCTYPE r>",
+            "</x>",
+        ];
+        for piece in pieces {
+            let xml = format!(
+                "<r>{}{piece}{}[y]>",
+                "<x/>".repeat(6),
+                "<a>".repeat(MAX_URDF_DEPTH + 5)
+            );
+            assert_eq!(depth_error(&xml), Some(1), "{piece}");
+        }
+        // An internal subset is skipped whole, up to its `]>`: an entity whose value
+        // holds tags opens nothing.
+        let xml = format!(
+            "<!DOCTYPE r [<!ENTITY e \"{}\">]><r/>",
+            "<a>".repeat(2 * MAX_URDF_DEPTH)
+        );
+        assert_eq!(depth_error(&xml), None);
+        // The size limit is inclusive.
+        assert!(check_text(&" ".repeat(MAX_URDF_BYTES), "t.urdf").is_ok());
+    }
+
+    #[test]
     fn size_and_element_counts_are_bounded() {
         let big = " ".repeat(MAX_URDF_BYTES + 1);
         assert!(matches!(
