@@ -2,7 +2,9 @@
 //! the same control, the same state, and its own signals reach the recording.
 
 use nalgebra::SVector;
-use slidemode::adaptation::{AdaptationLaw, DeadZoneAdaptiveLaw, DeadZoneAdaptiveParams};
+use slidemode::adaptation::{
+    AdaptationLaw, DeadZoneAdaptiveLaw, DeadZoneAdaptiveParams, Projection, ProjectionParams,
+};
 use slidemode::context::AppliedControl;
 use slidemode::context::{Context, SignalSink};
 use slidemode::controller::SlidingModeController;
@@ -18,6 +20,7 @@ use slidemode::surfaces::{LinearSurface, SlidingSurface, SurfaceValue};
 type V = SVector<f64, 2>;
 
 /// Each wrapper delegates to the paper's part and exposes one signal of its own.
+#[derive(Clone, Copy)]
 struct Tagged<P>(P);
 
 impl SlidingSurface<f64, 2> for Tagged<LinearSurface<f64, 2>> {
@@ -125,4 +128,27 @@ fn parts_behind_references_keep_their_behaviour_and_signals() {
         .simulate(sc.initial_state(), &cfg)
         .unwrap();
     assert_eq!(a, b);
+}
+
+/// Collects the signals a part sends.
+struct Collect(Vec<(&'static str, V)>);
+
+impl SignalSink<f64, 2> for Collect {
+    fn signal(&mut self, name: &'static str, value: &V) {
+        self.0.push((name, *value));
+    }
+}
+
+#[test]
+fn projection_passes_on_the_wrapped_adaptations_signals() {
+    let inner = Tagged(DeadZoneAdaptiveLaw::new(DeadZoneAdaptiveParams::paper()).unwrap());
+    let projected = Projection::new(ProjectionParams {
+        k_min: 1.0,
+        k_max: 5.0,
+        inner,
+    })
+    .unwrap();
+    let mut sink = Collect(Vec::new());
+    AdaptationLaw::<f64, 2>::signals(&projected, &V::repeat(2.0), &mut sink);
+    assert_eq!(sink.0, vec![("adaptation_tag", V::repeat(3.0))]);
 }

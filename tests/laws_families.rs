@@ -209,6 +209,14 @@ fn adaptive_super_twisting_by_hand() {
     assert_eq!(law.alpha_rate(0.1, 1.0), 0.0);
     assert_eq!(law.alpha_rate(5.0, 0.4), 0.3);
     assert_eq!(law.alpha_rate(5.0, 0.5), 0.3);
+    // ω1 = 3 (where ω1·(γ1/2)^{1/2} = 6 and ω1 + (γ1/2)^{1/2} = 5 differ).
+    let faster = AdaptiveSuperTwistingReachingLaw::new(AdaptiveSuperTwistingParams {
+        omega1: 3.0,
+        ..*law.params()
+    })
+    .unwrap();
+    assert_relative_eq!(faster.adaptation_speed(), 6.0);
+    assert_eq!(faster.alpha_rate(0.5, 1.0), 6.0);
     // s = 0.25, v = 0.5, α = 2: ṡ = −2·0.5 + 0.5 = −0.5, v̇ = −6, α̇ = 4.
     let state = (Vector1::new(0.5), Vector1::new(2.0));
     let (r, y, (vd, ad)) = with_ctx(9.0, &state, |c| {
