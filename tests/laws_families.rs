@@ -217,6 +217,11 @@ fn adaptive_super_twisting_by_hand() {
     .unwrap();
     assert_relative_eq!(faster.adaptation_speed(), 6.0);
     assert_eq!(faster.alpha_rate(0.5, 1.0), 6.0);
+    // On the surface sgn(0) = 0: v̇ = −β sgn(s) = 0, however large β.
+    let on = with_ctx(9.0, &(Vector1::new(0.5), Vector1::new(2.0)), |c| {
+        ReachingLaw::<f64, 1>::state_rate(&law, &Vector1::new(0.0), c)
+    });
+    assert_eq!(on.0, Vector1::new(0.0));
     // s = 0.25, v = 0.5, α = 2: ṡ = −2·0.5 + 0.5 = −0.5, v̇ = −6, α̇ = 4.
     let state = (Vector1::new(0.5), Vector1::new(2.0));
     let (r, y, (vd, ad)) = with_ctx(9.0, &state, |c| {

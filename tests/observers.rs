@@ -5,10 +5,11 @@ use approx::assert_relative_eq;
 use nalgebra::{Matrix2, SMatrix, Vector2};
 use slidemode::context::{AppliedControl, Context, SignalSink};
 use slidemode::observers::{
-    AnyObserver, DifferentiatorOrder, ExtendedStateObserver, ExtendedStateObserverParams,
-    FiniteTimeDisturbanceObserver, FiniteTimeDisturbanceObserverParams, HighGainObserver,
-    HighGainObserverParams, HighGainStart, LevantDifferentiator, LevantDifferentiatorParams,
-    NonlinearDisturbanceObserver, NonlinearDisturbanceObserverParams, Observer,
+    AnyObserver, DifferentiatorOrder, DisturbanceObserver, ExtendedStateObserver,
+    ExtendedStateObserverParams, FiniteTimeDisturbanceObserver,
+    FiniteTimeDisturbanceObserverParams, HighGainObserver, HighGainObserverParams, HighGainStart,
+    LevantDifferentiator, LevantDifferentiatorParams, NonlinearDisturbanceObserver,
+    NonlinearDisturbanceObserverParams, Observer,
 };
 use slidemode::state::{DesiredState, JointState, pack};
 
@@ -49,6 +50,27 @@ impl Sink {
     fn get(&self, name: &str) -> Vector2<f64> {
         self.0.iter().find(|(n, _)| *n == name).unwrap().1
     }
+}
+
+// ---------------------------------------------------------------- the article's DO (Eq. 11)
+
+#[test]
+fn paper_do_starts_from_its_given_estimate_at_any_initial_velocity() {
+    // K = (40, 10), F̂(0) = (1, 2), q̇(0) = (0.5, −1):
+    // z(0) = F̂(0) − K∘q̇(0) = (1 − 20, 2 + 10) = (−19, 12), and F̂ = z + K∘q̇ gives F̂(0).
+    let o = DisturbanceObserver::new(Vector2::new(40.0, 10.0))
+        .unwrap()
+        .with_initial_estimate(Vector2::new(1.0, 2.0))
+        .unwrap();
+    let c = ctx(
+        Vector2::zeros(),
+        Vector2::new(0.5, -1.0),
+        Matrix2::identity(),
+        Vector2::zeros(),
+    );
+    let z0 = o.initial_state(&c);
+    near(z0, Vector2::new(-19.0, 12.0), 0.0);
+    near(o.estimate(&z0, &c), Vector2::new(1.0, 2.0), 0.0);
 }
 
 // ---------------------------------------------------------------- Chen et al. (2000)
