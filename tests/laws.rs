@@ -143,6 +143,45 @@ fn nrl_eq31_position_error_norm() {
 }
 
 #[test]
+fn nrl_eq31_every_measure() {
+    // k3 = 1, power 1, K = 1, sgn: ṡᵢ = −|Xᵢ| sgn(sᵢ) − sᵢ at s = (0.5, −0.5), with
+    // e1 = (0.3, −0.4), e2 = (1.2, 0), q = (0.6, 0), q̇ = (0, 0.8):
+    // ‖e1‖ = 0.5, ‖(e1, e2)‖ = √(0.25 + 1.44) = 1.3, ‖(q, q̇)‖ = √(0.36 + 0.64) = 1.
+    let error = TrackingError {
+        e1: Vector2::new(0.3, -0.4),
+        e2: Vector2::new(1.2, 0.0),
+    };
+    let state = JointState::new(Vector2::new(0.6, 0.0), Vector2::new(0.0, 0.8));
+    let s = Vector2::new(0.5, -0.5);
+    for (measure, x) in [
+        (NrlMeasure::PositionErrorNorm, [0.5, 0.5]),
+        (NrlMeasure::JointPositionError, [0.3, 0.4]),
+        (NrlMeasure::SlidingVariable, [0.5, 0.5]),
+        (NrlMeasure::ErrorNorm, [1.3, 1.3]),
+        (NrlMeasure::StateNorm, [1.0, 1.0]),
+    ] {
+        let law = NovelReachingLaw::new(NrlParams {
+            k3: 1.0,
+            power: 1.0,
+            measure,
+            switching: Switching::Sign,
+        })
+        .unwrap();
+        let r = law.rate(
+            &s,
+            &ReachingContext {
+                gain: &Vector2::repeat(1.0),
+                error: &error,
+                state: &state,
+                law_state: &(),
+            },
+        );
+        assert_relative_eq!(r[0], -x[0] - 0.5, max_relative = 1e-14);
+        assert_relative_eq!(r[1], x[1] + 0.5, max_relative = 1e-14);
+    }
+}
+
+#[test]
 fn constant_rate_and_exponential() {
     let cr = ConstantRateReachingLaw::new(Switching::Sign).unwrap();
     let r = ctx_eval(
