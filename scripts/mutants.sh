@@ -4,8 +4,10 @@
 #
 #   scripts/mutants.sh list                  # the groups, their files and mutant counts
 #   scripts/mutants.sh run GROUP [K N]       # one group (or its shard K of N: a job-array task)
-#   scripts/mutants.sh recheck GROUP         # re-test that group's survivors against the
-#                                            # whole `cargo test --all-features`
+#   scripts/mutants.sh recheck GROUP [scoped]  # re-test that group's survivors against the
+#                                            # whole `cargo test --all-features` (or, with
+#                                            # `scoped`, the group's tests again: after
+#                                            # adding tests there, in seconds per mutant)
 #   scripts/mutants.sh summary               # caught / viable per group and per module
 #   scripts/mutants.sh all                   # every group, then every recheck, then the summary
 #
@@ -74,14 +76,15 @@ run_group() {
     cargo mutants "${shard[@]}" "${files[@]}" "${targets[@]}" --output "$out" ${MUTANTS_ARGS:-} || true
 }
 
-# Survivors (missed, timed out) of every output of the group, re-tested against the whole
-# suite in OUT-recheck (a copy of OUT, so the scoped run's record stays): --iterate skips
-# what the copied run caught or found unviable.
+# Survivors (missed, timed out) of every output of the group, re-tested in OUT-recheck (a
+# copy of OUT, so the scoped run's record stays): --iterate skips what the copied run
+# caught or found unviable.
 recheck_group() {
     local g=$1 out
     need_group "$g"
-    local files
+    local files tests=(--all-features)
     mapfile -t files < <(file_args "$g")
+    [ "${2:-}" = scoped ] && mapfile -t tests < <(target_args "$g")
     for out in mutants.out/"$g" mutants.out/"$g"-*-of-*; do
         [[ $out == *-recheck ]] && continue
         [ -f "$out/mutants.out/outcomes.json" ] || continue
@@ -89,7 +92,7 @@ recheck_group() {
         mkdir -p "$out-recheck"
         cp -a "$out/mutants.out" "$out-recheck/"
         # shellcheck disable=SC2086
-        cargo mutants --iterate "${files[@]}" --all-features --output "$out-recheck" ${MUTANTS_ARGS:-} || true
+        cargo mutants --iterate "${files[@]}" "${tests[@]}" --output "$out-recheck" ${MUTANTS_ARGS:-} || true
     done
 }
 
@@ -147,7 +150,7 @@ list)
     done
     ;;
 run) shift; run_group "$@" ;;
-recheck) shift; recheck_group "$1" ;;
+recheck) shift; recheck_group "$@" ;;
 summary) summary ;;
 all)
     for g in $(groups | cut -d'|' -f1); do run_group "$g"; done
@@ -155,7 +158,7 @@ all)
     summary
     ;;
 *)
-    sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'
     exit 2
     ;;
 esac
