@@ -179,6 +179,12 @@ fn super_twisting_by_hand() {
     assert_relative_eq!(c1.gamma, 0.02188596901577132, max_relative = 1e-12);
     // The condition k2 > L + 2L²/k1² = 1 + 2/4 = 1.5.
     assert_relative_eq!(SuperTwistingCertificate::gain_threshold(2.0, 1.0), 1.5);
+    // k1 = 3, L = 2: 2 + 2·4/9 = 26/9 (L ≠ 1 and k1² ≠ 2k1, so every product counts).
+    assert_relative_eq!(
+        SuperTwistingCertificate::gain_threshold(3.0, 2.0),
+        26.0 / 9.0,
+        max_relative = 1e-15
+    );
     assert!(st(2.0, 1.5).certificate(1.0).is_none());
     assert!(st(2.0, 1.51).certificate(1.0).is_some());
     assert!(law.certificate(-1.0).is_none());

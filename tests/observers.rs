@@ -160,6 +160,16 @@ fn chen_condition_margin_hand_computed() {
         -1.5,
         epsilon = 1e-15
     );
+    // No joints: nothing to prove; the empty minimum is +∞.
+    let none = NonlinearDisturbanceObserver::<f64, 0>::new(NonlinearDisturbanceObserverParams {
+        c: SMatrix::<f64, 0, 1>::zeros(),
+        initial_estimate: SMatrix::<f64, 0, 1>::zeros(),
+    })
+    .unwrap();
+    assert_eq!(
+        none.chen_condition_margin(&SMatrix::<f64, 0, 0>::zeros()),
+        f64::INFINITY
+    );
 }
 
 #[test]

@@ -117,9 +117,9 @@ impl<T: Real, const N: usize> NonlinearDisturbanceObserver<T, N> {
                     .fold(T::zero(), |acc, j| acc + a[(i, j)].abs());
                 a[(i, i)] - off
             })
-            .fold(T::max_value().unwrap_or(T::one() / T::zero()), |m, v| {
-                if v < m { v } else { m }
-            })
+            .reduce(|m, v| m.min(v))
+            // No joints: nothing to prove, the empty minimum +∞.
+            .unwrap_or_else(|| T::one() / T::zero())
     }
 }
 
