@@ -162,6 +162,13 @@ fn super_twisting_by_hand() {
         2.0 * 29f64.sqrt() / c.gamma,
         max_relative = 1e-15
     );
+    // To the level set V^{1/2} = 2: 2(√29 − 2)/γ; from inside it (V^{1/2} = 1 < 2): 0.
+    assert_relative_eq!(
+        c.reaching_time(4.0, 1.0, 2.0),
+        2.0 * (29f64.sqrt() - 2.0) / c.gamma,
+        max_relative = 1e-15
+    );
+    assert_eq!(c.reaching_time(0.0, 1.0, 2.0), 0.0);
     // V̇ at s = 4, x2 = 1 with ṡ = −3, ẋ2 = −3: ζ̇ = (−3/4, −3), Pζ = (15, −1):
     // 2(15·(−3/4) + (−1)(−3)) = 2(−11.25 + 3) = −16.5.
     assert_relative_eq!(
