@@ -127,19 +127,27 @@ fn a_recording_above_the_memory_limit_is_refused_before_the_first_step() {
         .unwrap()
         .with_memory_limit(100_000);
     let err = cl.simulate(sc.initial_state(), &cfg).unwrap_err();
-    match err.kind() {
+    let needed = match err.kind() {
         FailureKind::RecordingTooLarge { bytes, limit } => {
             assert_eq!(limit, 100_000);
             assert!(bytes > limit);
+            bytes
         }
         k => panic!("expected RecordingTooLarge, got {k:?}"),
-    }
+    };
     assert_eq!(err.time(), 0.0);
     assert!(err.trajectory().is_empty());
+    // The limit is inclusive: exactly the bytes the recording needs is enough, one less not.
     assert!(
-        cl.simulate(sc.initial_state(), &cfg.with_memory_limit(10_000_000))
+        cl.simulate(sc.initial_state(), &cfg.with_memory_limit(needed))
             .is_ok()
     );
+    assert!(matches!(
+        cl.simulate(sc.initial_state(), &cfg.with_memory_limit(needed - 1))
+            .unwrap_err()
+            .kind(),
+        FailureKind::RecordingTooLarge { .. }
+    ));
 }
 
 #[test]

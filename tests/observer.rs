@@ -61,4 +61,26 @@ fn do_error_decays_as_exp_minus_kt_for_a_constant_disturbance() {
         assert!((f_true - f_hat - expected).amax() < 1e-6, "t = {}", s.t);
     }
     assert!((traj.last_signal("F_hat").unwrap() - d).amax() < 1e-9);
+    // Under sampled data the recorded F comes from the plant's acceleration under the held
+    // torque minus the nominal one: q̈ − M0⁻¹(u − C0q̇ − G0) = (u + d) − u = d as well.
+    let sampled = SimConfig::new(
+        1.0,
+        0.01,
+        slidemode::sim::Integrator::SampledData {
+            period: 1e-3,
+            substeps: 2,
+        },
+    )
+    .unwrap();
+    let traj = cl
+        .simulate(
+            JointState::new(Vector2::new(0.2, -0.1), Vector2::zeros()),
+            &sampled,
+        )
+        .unwrap();
+    assert_eq!(traj.len(), 101);
+    for s in traj.iter() {
+        let f_true = s.signal("F").unwrap();
+        assert!((f_true - d).amax() < 1e-9, "F = {f_true} at t = {}", s.t);
+    }
 }
