@@ -74,6 +74,10 @@ fn boundary_layers_are_one_over_lambda_and_phi() {
     // sat(s/Φ) at half the layer is ½; tanh(Λ·(1/Λ)) = tanh 1.
     assert_eq!(Switching::saturation(0.25).unwrap().apply(0.125), 0.5);
     assert_eq!(Switching::tanh(4.0).unwrap().apply(0.25), 1f64.tanh());
+    // Only sgn jumps at 0 (the boundary layer is what makes the others continuous).
+    assert!(!Switching::<f64>::Sign.is_continuous());
+    assert!(Switching::tanh(4.0).unwrap().is_continuous());
+    assert!(Switching::saturation(0.25).unwrap().is_continuous());
 }
 
 #[test]
