@@ -86,7 +86,7 @@ recheck_group() {
     mapfile -t files < <(file_args "$g")
     [ "${2:-}" = scoped ] && mapfile -t tests < <(target_args "$g")
     for out in mutants.out/"$g" mutants.out/"$g"-*-of-*; do
-        [[ $out == *-recheck ]] && continue
+        [[ $out == *-recheck* ]] && continue
         [ -f "$out/mutants.out/outcomes.json" ] || continue
         rm -rf "$out-recheck"
         mkdir -p "$out-recheck"
@@ -97,28 +97,36 @@ recheck_group() {
 }
 
 summary() {
-    python3 - "$(groups | cut -d'|' -f1 | tr '\n' ' ')" <<'PY'
-import glob, json, os, re, sys, tomllib
-groups = sys.argv[1].split()
-# Mutants excluded as equivalent since a run was made are not counted.
-excluded = [re.compile(r) for r in tomllib.load(open(".cargo/mutants.toml", "rb")).get("exclude_re", [])]
-# The last outcome of each mutant wins (a recheck's verdict replaces the scoped run's).
+    python3 - "$(groups)" <<'PY'
+import fnmatch, glob, json, os, subprocess, sys
+table = [line.split("|") for line in sys.argv[1].splitlines()]
+groups = [g for g, _, _ in table]
+# Only mutants the code still has count: one changed since its run (or excluded as
+# equivalent in .cargo/mutants.toml since) is left out; run it again to count it.
+current = set(subprocess.run(["cargo", "mutants", "--list"], capture_output=True, text=True,
+                             check=True).stdout.splitlines())
 final = {}
 for g in groups:
     outs = [d for d in glob.glob(f"mutants.out/{g}") + glob.glob(f"mutants.out/{g}-*-of-*")
-            if not d.endswith("-recheck")]
-    # A recheck's verdict replaces the scoped run's.
-    for d in outs + [d + "-recheck" for d in outs]:
+            if "-recheck" not in d]
+    # A recheck's verdict (the latest recheck's, for several) replaces the scoped run's.
+    rechecks = sorted((r for d in outs for r in glob.glob(f"{d}-recheck*")), key=os.path.getmtime)
+    for d in outs + rechecks:
         f = f"{d}/mutants.out/outcomes.json"
         if not os.path.isfile(f):
             continue
         for o in json.load(open(f)).get("outcomes", []):
             s = o.get("scenario")
-            if isinstance(s, dict) and "Mutant" in s:
+            if isinstance(s, dict) and "Mutant" in s and s["Mutant"]["name"] in current:
                 m = s["Mutant"]
-                if any(r.search(m["name"]) for r in excluded):
-                    continue
                 final[m["name"]] = (g, m["file"], o.get("summary", "?"))
+# Mutants of each group's files that no run has reached yet.
+listed = {}
+for name in current:
+    path = name.split(":", 1)[0]
+    g = next((g for g, files, _ in table if any(fnmatch.fnmatch(path, f) for f in files.split())), "?")
+    listed.setdefault(g, set()).add(name)
+not_run = {g: len(names - final.keys()) for g, names in listed.items()}
 def module(path):
     parts = path.split("/")
     return "/".join(parts[:2]) if len(parts) > 2 else path
@@ -137,6 +145,8 @@ for kind in ("group", "module", "crate"):
     for (k, name), c in sorted(rows.items()):
         if k == kind:
             print("  " + line(name, c))
+print("not run yet:", ", ".join(f"{g} {n}" for g, n in sorted(not_run.items()) if n) or "none",
+      f"(of {len(current)} mutants)")
 print("timeouts count as not caught")
 PY
 }
