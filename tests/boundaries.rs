@@ -93,7 +93,8 @@ fn a_horizon_within_rounding_of_a_whole_number_of_intervals_is_that_number() {
     };
     let sc = PaperScenario::<f64>::paper();
     let cl = sc.closed_loop(PaperMethod::Proposed).unwrap();
-    for (t_final, samples) in [(0.5 + 1e-12, 51), (0.505, 52)] {
+    // 0.504 s: 50.4 intervals, rounded up (not to the nearest) to 51.
+    for (t_final, samples) in [(0.5 + 1e-12, 51), (0.505, 52), (0.504, 52)] {
         let cfg = SimConfig::new(t_final, 0.01, Integrator::DormandPrince(tol)).unwrap();
         let traj = cl.simulate(sc.initial_state(), &cfg).unwrap();
         assert_eq!(traj.len(), samples, "t_final = {t_final}");
@@ -174,4 +175,16 @@ fn a_diverging_adaptive_gain_stops_the_run_with_its_state_in_the_message() {
         text.contains("q = [") && text.contains("controller state = ["),
         "{text}"
     );
+    // Each vector is its entries, comma-separated, in bracketed scientific notation.
+    let q = err.state().q;
+    let shown = format!("q = [{:.6e}, {:.6e}], q̇ = [", q[0], q[1]);
+    assert!(text.contains(&shown), "{shown} not in {text}");
+    // The trajectory so far comes with the error, and the message counts it.
+    let recorded = err.trajectory().len();
+    assert!(recorded > 0);
+    assert!(
+        text.ends_with(&format!("({recorded} samples recorded)")),
+        "{text}"
+    );
+    assert_eq!(err.into_trajectory().len(), recorded);
 }
