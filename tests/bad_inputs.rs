@@ -340,7 +340,21 @@ fn tolerances_that_would_never_finish_are_refused_by_every_consumer() {
             },
             "max_step",
         ),
+        (
+            Tolerances {
+                min_step: 0.2,
+                ..good
+            },
+            "min_step",
+        ),
     ];
+    // min_step = max_step is allowed (one step size); only min_step > max_step is refused.
+    let pinned = Tolerances {
+        min_step: 0.1,
+        ..good
+    };
+    assert!(pinned.validate().is_ok());
+    assert!(SimConfig::new(1.0, 0.1, Integrator::DormandPrince(pinned)).is_ok());
     for (tol, name) in bad {
         assert_eq!(tol.validate().unwrap_err().name, name);
         assert_eq!(
