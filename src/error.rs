@@ -165,3 +165,52 @@ pub(crate) mod check {
         v.iter().try_for_each(|&x| finite(name, x).map(|_| ()))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::check;
+    use nalgebra::Vector2;
+
+    /// The name of the parameter a check refuses, or `None` when it accepts.
+    fn refused<T>(r: Result<T, super::ParamError>) -> Option<&'static str> {
+        r.err().map(|e| e.name)
+    }
+
+    #[test]
+    fn each_check_accepts_its_range_and_names_what_it_refuses() {
+        let (inf, nan) = (f64::INFINITY, f64::NAN);
+        assert_eq!(check::positive("p", 0.5), Ok(0.5));
+        for v in [0.0, -1.0, inf, nan] {
+            assert_eq!(refused(check::positive("p", v)), Some("p"), "{v}");
+        }
+        assert_eq!(check::non_negative("n", 0.0), Ok(0.0));
+        assert_eq!(check::non_negative("n", 2.0), Ok(2.0));
+        for v in [-1e-300, inf, nan] {
+            assert_eq!(refused(check::non_negative("n", v)), Some("n"), "{v}");
+        }
+        assert_eq!(check::unit_open("u", 0.5), Ok(0.5));
+        for v in [0.0, 1.0, -0.5, 1.5, nan] {
+            assert_eq!(refused(check::unit_open("u", v)), Some("u"), "{v}");
+        }
+        // A range: both ends positive, lo ≤ hi (a single point allowed).
+        assert_eq!(check::positive_range("r", (1.0, 2.0)), Ok(()));
+        assert_eq!(check::positive_range("r", (2.0, 2.0)), Ok(()));
+        for r in [(2.0, 1.0), (0.0, 1.0), (1.0, inf), (nan, 1.0)] {
+            assert_eq!(refused(check::positive_range("r", r)), Some("r"), "{r:?}");
+        }
+        assert_eq!(check::at_least_one("k", 1usize), Ok(()));
+        assert_eq!(refused(check::at_least_one("k", 0usize)), Some("k"));
+        assert_eq!(check::finite("f", -3.0), Ok(-3.0));
+        assert_eq!(refused(check::finite("f", -inf)), Some("f"));
+        assert_eq!(check::all_positive("v", &Vector2::new(1.0, 2.0)), Ok(()));
+        assert_eq!(
+            refused(check::all_positive("v", &Vector2::new(1.0, 0.0))),
+            Some("v")
+        );
+        assert_eq!(check::all_finite("w", &Vector2::new(-1.0, 0.0)), Ok(()));
+        assert_eq!(
+            refused(check::all_finite("w", &Vector2::new(1.0, nan))),
+            Some("w")
+        );
+    }
+}

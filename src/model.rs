@@ -139,9 +139,40 @@ impl<T: Real, const N: usize, M: RobotModel<T, N> + ?Sized> RobotModel<T, N> for
 
 #[cfg(test)]
 mod tests {
-    use super::cholesky_solve;
+    use super::{RobotModel, cholesky_solve};
     use crate::error::ModelError;
     use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
+
+    /// Only the three required terms: M = diag(2, 4), C = [[0, 1], [0, 0]], G = (1, 2).
+    struct Terms;
+
+    impl RobotModel<f64, 2> for Terms {
+        fn mass_matrix(&self, _: &Vector2<f64>) -> Matrix2<f64> {
+            Matrix2::new(2.0, 0.0, 0.0, 4.0)
+        }
+        fn coriolis_matrix(&self, _: &Vector2<f64>, _: &Vector2<f64>) -> Matrix2<f64> {
+            Matrix2::new(0.0, 1.0, 0.0, 0.0)
+        }
+        fn gravity(&self, _: &Vector2<f64>) -> Vector2<f64> {
+            Vector2::new(1.0, 2.0)
+        }
+    }
+
+    #[test]
+    fn the_provided_terms_follow_from_the_required_ones() {
+        let (q, qd) = (Vector2::zeros(), Vector2::new(3.0, 5.0));
+        // b = C q̇ + G = (5, 0) + (1, 2) = (6, 2).
+        assert_eq!(Terms.bias(&q, &qd), Vector2::new(6.0, 2.0));
+        assert_eq!(
+            Terms.mass_and_bias(&q, &qd),
+            (Matrix2::new(2.0, 0.0, 0.0, 4.0), Vector2::new(6.0, 2.0))
+        );
+        // q̈ = M⁻¹(τ − b) = ((10 − 6)/2, (10 − 2)/4) = (2, 2) (Cholesky: to round-off).
+        let qdd = Terms
+            .forward_dynamics(&q, &qd, &Vector2::repeat(10.0))
+            .unwrap();
+        assert!((qdd - Vector2::new(2.0, 2.0)).amax() < 1e-15, "{qdd}");
+    }
 
     #[test]
     fn a_failed_cholesky_names_its_first_bad_pivot() {
@@ -167,6 +198,17 @@ mod tests {
         assert_eq!(
             cholesky_solve(&m, &Vector3::zeros()).unwrap_err(),
             singular(1)
+        );
+        // M = L Lᵀ with L = [[2,0,0,0],[2,3,0,0],[−1,1,2,0],[−2,1,−2,1]], and m22 lowered by
+        // l22² = 4: l00 = 2, l10 = 2, l20 = −1, l11 = 3, l21 = (1 − (−1)(2))/3 = 1, so the
+        // third pivot is 2 − (1 + 1) = 0 exactly (every sum over earlier columns counts).
+        let m = nalgebra::Matrix4::new(
+            4.0, 4.0, -2.0, -4.0, 4.0, 13.0, 1.0, -1.0, -2.0, 1.0, 2.0, -1.0, -4.0, -1.0, -1.0,
+            10.0,
+        );
+        assert_eq!(
+            cholesky_solve(&m, &nalgebra::Vector4::zeros()).unwrap_err(),
+            singular(2)
         );
         // And a good one solves: diag(4, 1) x = (2, 3) → x = (0.5, 3).
         let m = Matrix2::new(4.0, 0.0, 0.0, 1.0);
