@@ -214,3 +214,24 @@ impl<T: Real, const N: usize> Reference<T, N> for SinusoidalTrajectory<T, N> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::{ExponentialTrajectory, Reference};
+    use nalgebra::Vector2;
+
+    #[test]
+    fn the_papers_trajectory_by_hand() {
+        // q_d = (1.25 − 1.4e^{−t} + 0.35e^{−4t}, 1.25 + e^{−t} − 0.25e^{−4t}) (§5): at t = 0
+        // q_d = (0.2, 2), q̇_d = (1.4 − 1.4, −1 + 1) = 0 (it starts at rest),
+        // q̈_d = (−1.4 + 0.35·16, 1 − 0.25·16) = (4.2, −3).
+        let d = ExponentialTrajectory::<f64, 2, 2>::paper().desired(0.0);
+        assert!((d.q - Vector2::new(0.2, 2.0)).amax() < 1e-15, "{}", d.q);
+        assert!(d.qd.amax() < 1e-15, "{}", d.qd);
+        assert!(
+            (d.qdd - Vector2::new(4.2, -3.0)).amax() < 1e-14,
+            "{}",
+            d.qdd
+        );
+    }
+}
