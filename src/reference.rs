@@ -233,5 +233,13 @@ mod tests {
             "{}",
             d.qdd
         );
+        // At t = ln 2 (e^{−t} = 1/2, e^{−4t} = 1/16): q_d = (1.25 − 0.7 + 0.35/16,
+        // 1.25 + 0.5 − 0.25/16) = (0.571875, 1.734375).
+        let d = ExponentialTrajectory::<f64, 2, 2>::paper().desired(2f64.ln());
+        assert!(
+            (d.q - Vector2::new(0.571875, 1.734375)).amax() < 1e-15,
+            "{}",
+            d.q
+        );
     }
 }
