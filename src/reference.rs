@@ -217,8 +217,35 @@ impl<T: Real, const N: usize> Reference<T, N> for SinusoidalTrajectory<T, N> {
 
 #[cfg(test)]
 mod tests {
-    use super::{ExponentialTrajectory, Reference};
+    use super::{ExponentialTrajectory, Reference, SinusoidalTrajectory};
+    use core::f64::consts::PI;
     use nalgebra::Vector2;
+
+    #[test]
+    fn a_sinusoid_by_hand() {
+        // At t = 0.5 the arguments ωt + φ are π/6 and π/2: joint 1 (c = 1, a = 2, ω = 2):
+        // q = 1 + 2·½ = 2, q̇ = 2·2·(√3/2) = 2√3, q̈ = −2·4·½ = −4; joint 2 (c = −1,
+        // a = ½, ω = 1): q = −½, q̇ = 0, q̈ = −½.
+        let r = SinusoidalTrajectory::new(
+            Vector2::new(1.0, -1.0),
+            Vector2::new(2.0, 0.5),
+            Vector2::new(2.0, 1.0),
+            Vector2::new(PI / 6.0 - 1.0, PI / 2.0 - 0.5),
+        )
+        .unwrap();
+        let d = r.desired(0.5);
+        assert!((d.q - Vector2::new(2.0, -0.5)).amax() < 1e-15, "{}", d.q);
+        assert!(
+            (d.qd - Vector2::new(2.0 * 3f64.sqrt(), 0.0)).amax() < 1e-15,
+            "{}",
+            d.qd
+        );
+        assert!(
+            (d.qdd - Vector2::new(-4.0, -0.5)).amax() < 1e-14,
+            "{}",
+            d.qdd
+        );
+    }
 
     #[test]
     fn the_papers_trajectory_by_hand() {
