@@ -239,3 +239,23 @@ pub(crate) fn unpacked<T: Real, S: OdeState<T>, const N: usize, const K: usize>(
 ) -> S {
     unpack(state).expect("a packed state holds at least its variant's components")
 }
+
+#[cfg(test)]
+mod tests {
+    use super::JointState;
+    use nalgebra::Vector2;
+
+    #[test]
+    fn a_joint_state_is_finite_when_every_position_and_velocity_is() {
+        let finite = JointState::new(Vector2::new(1.0, -2.0), Vector2::new(0.0, 3.0));
+        assert!(finite.is_finite());
+        for bad in [f64::NAN, f64::INFINITY] {
+            let mut x = finite;
+            x.q[1] = bad;
+            assert!(!x.is_finite(), "q = {}", x.q);
+            let mut x = finite;
+            x.qd[0] = bad;
+            assert!(!x.is_finite(), "q̇ = {}", x.qd);
+        }
+    }
+}
