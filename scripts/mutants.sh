@@ -76,23 +76,29 @@ run_group() {
     cargo mutants "${shard[@]}" "${files[@]}" "${targets[@]}" --output "$out" ${MUTANTS_ARGS:-} || true
 }
 
-# Survivors (missed, timed out) of every output of the group, re-tested in OUT-recheck (a
-# copy of OUT, so the scoped run's record stays): --iterate skips what the copied run
-# caught or found unviable.
+# Survivors of every output of the group, re-tested in OUT-recheck (a copy of OUT, so the
+# scoped run's record stays): --iterate skips what the copied run caught or found
+# unviable. MUTANTS_SKIP_TIMEOUTS=1 leaves the timed-out ones out (each costs a minute or
+# more and times out again unless the code changed).
 recheck_group() {
     local g=$1 out
     need_group "$g"
-    local files tests=(--all-features)
+    local files tests=(--all-features) skip=()
     mapfile -t files < <(file_args "$g")
     [ "${2:-}" = scoped ] && mapfile -t tests < <(target_args "$g")
     for out in mutants.out/"$g" mutants.out/"$g"-*-of-*; do
         [[ $out == *-recheck* ]] && continue
         [ -f "$out/mutants.out/outcomes.json" ] || continue
+        if [ -n "${MUTANTS_SKIP_TIMEOUTS:-}" ]; then
+            mapfile -t skip < <(python3 -c 'import re, sys
+for line in open(sys.argv[1]):
+    print("--exclude-re=^" + re.escape(line.rstrip("\n")) + "$")' "$out/mutants.out/timeout.txt")
+        fi
         rm -rf "$out-recheck"
         mkdir -p "$out-recheck"
         cp -a "$out/mutants.out" "$out-recheck/"
         # shellcheck disable=SC2086
-        cargo mutants --iterate "${files[@]}" "${tests[@]}" --output "$out-recheck" ${MUTANTS_ARGS:-} || true
+        cargo mutants --iterate "${files[@]}" "${tests[@]}" "${skip[@]}" --output "$out-recheck" ${MUTANTS_ARGS:-} || true
     done
 }
 
