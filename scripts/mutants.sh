@@ -31,7 +31,7 @@ surfaces|src/surfaces/*.rs|lib surfaces verify_surfaces surfaces_closed_loop sur
 observers|src/observers/*.rs|lib observers observers_closed_loop verify_observers observers_alloc observer verify_observer any_states forwarding validation bad_inputs verify_paper
 verify|src/verify/*.rs|lib verify_laws verify_laws_families verify_surfaces verify_observers verify_observer verify_closed_loop verify_paper verify_plant verify_saturation verify_alloc
 dynamics|src/dynamics/*.rs|lib dynamics_alloc dynamics_dh dynamics_errors dynamics_reference dynamics_runtime dynamics_spatial dynamics_tree dynamics_two_link urdf_errors urdf_limits urdf_reference fuzz_regressions link_uncertainty
-core|src/sim/*.rs src/controller/*.rs src/state.rs src/model.rs src/error.rs src/reference.rs src/context.rs src/scalar.rs|lib integrators integrator_suite alloc_sim component_state bad_inputs validation boundaries verify_paper observer laws paper_example
+core|src/sim/*.rs src/controller/*.rs src/state.rs src/model.rs src/error.rs src/reference.rs src/context.rs src/scalar.rs|lib integrators integrator_suite alloc_sim component_state bad_inputs validation boundaries verify_paper observer laws paper_example nonideal
 plants|src/plants/*.rs src/sensors/*.rs|lib nonideal alloc_nonideal verify_plant verify_saturation link_uncertainty dynamics_two_link verify_paper observer
 scenario|src/metrics/*.rs src/scenario/*.rs|lib scenario paper_example boundaries verify_paper
 cli|src/bin/slidemode/*.rs src/bin/slidemode/../../../examples/paper/*.rs|paper_example cli_run cli_sweep cli_errors cli_models cli_outputs merge_boxes dynamics_tool fuzz_regressions

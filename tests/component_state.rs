@@ -5,7 +5,7 @@ use nalgebra::{SMatrix, SVector, Vector2};
 use slidemode::context::{Context, SignalSink};
 use slidemode::plants::TwoLinkArm;
 use slidemode::scenario::{PaperMethod, PaperScenario, article_controller};
-use slidemode::sim::{ClosedLoop, FailureKind, SimConfig, TRUE_DISTURBANCE};
+use slidemode::sim::{ClosedLoop, FailureKind, LoopState, SimConfig, TRUE_DISTURBANCE};
 use slidemode::state::{JointState, OdeState, PackedState, pack, unpack};
 use slidemode::surfaces::{LinearSurface, SlidingSurface, SurfaceValue};
 
@@ -35,6 +35,21 @@ fn tuple_states_add_scale_and_round_trip_through_their_values() {
     let mut nan = a;
     nan.1[0] = f64::NAN;
     assert!(nan.max_abs().is_nan() && !nan.is_finite() && a.is_finite());
+}
+
+#[test]
+fn the_loop_state_is_the_plants_state_then_the_controllers() {
+    let y = LoopState {
+        x: JointState::new(Vector2::new(0.5, 0.25), Vector2::new(-1.0, 8.0)),
+        c: (Vector2::new(3.0, -4.0), ()),
+    };
+    let v: Vec<f64> = y.values().collect();
+    assert_eq!(v, [0.5, 0.25, -1.0, 8.0, 3.0, -4.0]);
+    assert_eq!(y.dimension(), 6);
+    type Y = LoopState<f64, 2, (Vector2<f64>, ())>;
+    assert_eq!(Y::from_values(&mut v.iter().copied()), Some(y));
+    assert_eq!(Y::from_values(&mut v[..5].iter().copied()), None);
+    assert_eq!(y.max_abs(), 8.0);
 }
 
 #[test]
