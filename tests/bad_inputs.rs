@@ -152,32 +152,34 @@ fn a_recording_above_the_memory_limit_is_refused_before_the_first_step() {
 
 #[test]
 fn the_memory_estimate_is_the_recordings_size() {
-    // RK4 at 1 ms recording every 10 ms: 101 samples over 1 s, 201 over 2 s. The refused
-    // byte counts grow by 100 samples' worth, and 1 s needs room for its 101 samples and
-    // one more (a last, shorter interval).
+    // A 1 ms step (RK4) or period (sampled data) recording every 10 ms: 101 samples over
+    // 1 s, 201 over 2 s. The refused byte counts grow by 100 samples' worth, and 1 s needs
+    // room for its 101 samples and one more (a last, shorter interval).
     let sc = PaperScenario::<f64>::paper();
     let cl = sc.closed_loop(PaperMethod::Proposed).unwrap();
-    let bytes = |t_final: f64| {
-        let cfg = SimConfig::new(t_final, 0.01, Integrator::Rk4 { step: 1e-3 })
-            .unwrap()
-            .with_memory_limit(1);
-        match cl.simulate(sc.initial_state(), &cfg).unwrap_err().kind() {
+    for integrator in [
+        Integrator::Rk4 { step: 1e-3 },
+        Integrator::SampledData {
+            period: 1e-3,
+            substeps: 1,
+        },
+    ] {
+        let cfg = |t_final: f64| SimConfig::new(t_final, 0.01, integrator).unwrap();
+        let bytes = |t_final: f64| match cl
+            .simulate(sc.initial_state(), &cfg(t_final).with_memory_limit(1))
+            .unwrap_err()
+            .kind()
+        {
             FailureKind::RecordingTooLarge { bytes, .. } => bytes,
             k => panic!("expected RecordingTooLarge, got {k:?}"),
-        }
-    };
-    let (one, two) = (bytes(1.0), bytes(2.0));
-    assert_eq!((two - one) % 100, 0);
-    let per_sample = (two - one) / 100;
-    let recorded = cl
-        .simulate(
-            sc.initial_state(),
-            &SimConfig::new(1.0, 0.01, Integrator::Rk4 { step: 1e-3 }).unwrap(),
-        )
-        .unwrap()
-        .len();
-    assert_eq!(recorded, 101);
-    assert_eq!(one, per_sample * (recorded + 1));
+        };
+        let (one, two) = (bytes(1.0), bytes(2.0));
+        assert_eq!((two - one) % 100, 0, "{integrator:?}");
+        let per_sample = (two - one) / 100;
+        let recorded = cl.simulate(sc.initial_state(), &cfg(1.0)).unwrap().len();
+        assert_eq!(recorded, 101, "{integrator:?}");
+        assert_eq!(one, per_sample * (recorded + 1), "{integrator:?}");
+    }
 }
 
 #[test]

@@ -200,6 +200,20 @@ impl Plant<f64, 1> for Oscillator {
     }
 }
 
+/// q̈ = cos t + u, time-varying: from (1, 0) with u = 0, q = 2 − cos t, q̇ = sin t.
+struct Forced;
+
+impl Plant<f64, 1> for Forced {
+    fn acceleration(
+        &self,
+        t: f64,
+        _: &JointState<f64, 1>,
+        u: &Vector1<f64>,
+    ) -> Result<Vector1<f64>, ModelError> {
+        Ok(Vector1::new(t.cos() + u[0]))
+    }
+}
+
 /// A plant that fails from t = 0.5 s on.
 struct FailsLate;
 
@@ -330,6 +344,36 @@ fn the_simulators_rk4_loop_converges_at_order_four() {
     let e: Vec<f64> = [0.1, 0.05, 0.025]
         .iter()
         .map(|&h| sim_error(Oscillator, Integrator::Rk4 { step: h }, 0.1))
+        .collect();
+    for w in e.windows(2) {
+        let o = (w[0] / w[1]).log2();
+        assert!((3.8..4.3).contains(&o), "order {o} ({e:?})");
+    }
+}
+
+#[test]
+fn sampled_data_substeps_are_taken_at_their_own_times() {
+    // A time-varying plant: each substep must see its own t, or the order drops to 1.
+    let e: Vec<f64> = [1, 2, 4]
+        .iter()
+        .map(|&n| {
+            let cfg = SimConfig::new(
+                5.0,
+                0.1,
+                Integrator::SampledData {
+                    period: 0.1,
+                    substeps: n,
+                },
+            )
+            .unwrap();
+            let last = *ClosedLoop::new(Forced, Watcher, Rest)
+                .simulate(x0(), &cfg)
+                .unwrap()
+                .last()
+                .unwrap();
+            let exact = Vector2::new(2.0 - 5f64.cos(), 5f64.sin());
+            (Vector2::new(last.q[0], last.qd[0]) - exact).amax()
+        })
         .collect();
     for w in e.windows(2) {
         let o = (w[0] / w[1]).log2();
