@@ -176,9 +176,17 @@ fn the_memory_estimate_is_the_recordings_size() {
         let (one, two) = (bytes(1.0), bytes(2.0));
         assert_eq!((two - one) % 100, 0, "{integrator:?}");
         let per_sample = (two - one) / 100;
-        let recorded = cl.simulate(sc.initial_state(), &cfg(1.0)).unwrap().len();
+        let traj = cl.simulate(sc.initial_state(), &cfg(1.0)).unwrap();
+        let recorded = traj.len();
         assert_eq!(recorded, 101, "{integrator:?}");
         assert_eq!(one, per_sample * (recorded + 1), "{integrator:?}");
+        // A sample is its fixed fields plus one N-vector per recorded signal (F included).
+        let signals = traj.signal_names().count();
+        assert_eq!(
+            per_sample,
+            std::mem::size_of::<slidemode::sim::Sample<f64, 2>>()
+                + signals * std::mem::size_of::<Vector2<f64>>()
+        );
     }
 }
 
