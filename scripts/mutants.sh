@@ -76,29 +76,29 @@ run_group() {
     cargo mutants "${shard[@]}" "${files[@]}" "${targets[@]}" --output "$out" ${MUTANTS_ARGS:-} || true
 }
 
-# Survivors of every output of the group, re-tested in OUT-recheck (a copy of OUT, so the
-# scoped run's record stays): --iterate skips what the copied run caught or found
-# unviable. MUTANTS_SKIP_TIMEOUTS=1 leaves the timed-out ones out (each costs a minute or
-# more and times out again unless the code changed).
+# The survivors (missed, timed out) of every output of the group, and only those,
+# re-tested in OUT-recheck (the scoped run's record stays). MUTANTS_SKIP_TIMEOUTS=1 leaves
+# the timed-out ones out (each costs a minute or more and times out again unless the code
+# changed). A survivor whose line has moved since is not found: run the group again.
 recheck_group() {
     local g=$1 out
     need_group "$g"
-    local files tests=(--all-features) skip=()
+    local files tests=(--all-features) names
     mapfile -t files < <(file_args "$g")
     [ "${2:-}" = scoped ] && mapfile -t tests < <(target_args "$g")
     for out in mutants.out/"$g" mutants.out/"$g"-*-of-*; do
         [[ $out == *-recheck* ]] && continue
         [ -f "$out/mutants.out/outcomes.json" ] || continue
-        if [ -n "${MUTANTS_SKIP_TIMEOUTS:-}" ]; then
-            mapfile -t skip < <(python3 -c 'import re, sys
-for line in open(sys.argv[1]):
-    print("--exclude-re=^" + re.escape(line.rstrip("\n")) + "$")' "$out/mutants.out/timeout.txt")
-        fi
+        local lists=("$out/mutants.out/missed.txt")
+        [ -z "${MUTANTS_SKIP_TIMEOUTS:-}" ] && lists+=("$out/mutants.out/timeout.txt")
+        mapfile -t names < <(cat "${lists[@]}" 2>/dev/null | python3 -c 'import re, sys
+for line in sys.stdin:
+    if line.strip():
+        print("--re=^" + re.escape(line.rstrip("\n")) + "$")')
+        [ ${#names[@]} -gt 0 ] || continue
         rm -rf "$out-recheck"
-        mkdir -p "$out-recheck"
-        cp -a "$out/mutants.out" "$out-recheck/"
         # shellcheck disable=SC2086
-        cargo mutants --iterate "${files[@]}" "${tests[@]}" "${skip[@]}" --output "$out-recheck" ${MUTANTS_ARGS:-} || true
+        cargo mutants "${files[@]}" "${tests[@]}" "${names[@]}" --output "$out-recheck" ${MUTANTS_ARGS:-} || true
     done
 }
 
@@ -115,7 +115,7 @@ final = {}
 for g in groups:
     outs = [d for d in glob.glob(f"mutants.out/{g}") + glob.glob(f"mutants.out/{g}-*-of-*")
             if "-recheck" not in d]
-    # A recheck's verdict (the latest recheck's, for several) replaces the scoped run's.
+    # A recheck's verdict (the latest's, for several) replaces the scoped run's.
     rechecks = sorted((r for d in outs for r in glob.glob(f"{d}-recheck*")), key=os.path.getmtime)
     for d in outs + rechecks:
         f = f"{d}/mutants.out/outcomes.json"
