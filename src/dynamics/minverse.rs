@@ -10,6 +10,8 @@ use nalgebra::{SMatrix, SVector};
 /// M⁻¹'s workspace, all in the ground frame: placements, joint axes J_i, articulated
 /// inertias, U_i and 1/D_i, and per body one force and one acceleration for each column
 /// of M⁻¹.
+// The run-time path (std) is its only user.
+#[cfg_attr(not(feature = "std"), allow(dead_code))]
 pub(crate) struct MinverseData<T: Real, S: Storage> {
     pub(crate) o: S::Buf<Transform<T>>,
     pub(crate) axes: S::Buf<Motion<T>>,
@@ -22,6 +24,7 @@ pub(crate) struct MinverseData<T: Real, S: Storage> {
     pub(crate) p: S::Square<Motion<T>>,
 }
 
+#[cfg_attr(not(feature = "std"), allow(dead_code))]
 impl<T: Real, S: Storage> MinverseData<T, S> {
     #[inline(always)]
     pub(crate) fn new(n: usize) -> Self {
@@ -86,6 +89,7 @@ pub fn inverse_mass_matrix<T: Real, const N: usize>(
 }
 
 /// M⁻¹ into the column-major `minv`.
+#[cfg_attr(not(feature = "std"), allow(dead_code))]
 #[inline]
 pub(crate) fn minverse_into<T: Real, S: Storage>(
     bodies: &[Body<T>],
