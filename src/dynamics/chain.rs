@@ -61,7 +61,7 @@ impl<T: Real> Body<T> {
         let r = &self.placement.rotation;
         match self.joint {
             JointType::Revolute => {
-                let (s, c) = q.sin_cos();
+                let (s, c) = crate::scalar::sin_cos(q);
                 let (c0, c1) = (r.column(0), r.column(1));
                 let n0 = c0 * c + c1 * s;
                 let n1 = c1 * c - c0 * s;

@@ -9,11 +9,14 @@ use crate::scalar::Real;
 use nalgebra::{SMatrix, SVector};
 
 /// CRBA's workspace: joint transforms and composite inertias.
+// The run-time path (std) is its only user: the fixed path builds its arrays in `crba`.
+#[cfg_attr(not(feature = "std"), allow(dead_code))]
 pub(crate) struct CrbaData<T: Real, S: Storage> {
     pub(crate) x: S::Buf<Transform<T>>,
     pub(crate) composite: S::Buf<RigidInertia<T>>,
 }
 
+#[cfg_attr(not(feature = "std"), allow(dead_code))]
 impl<T: Real, S: Storage> CrbaData<T, S> {
     #[inline(always)]
     pub(crate) fn new(n: usize) -> Self {
@@ -41,9 +44,14 @@ pub fn crba<T: Real, const N: usize>(
     chain: &SerialChain<T, N>,
     q: &SVector<T, N>,
 ) -> SMatrix<T, N, N> {
-    let mut d = CrbaData::<T, Stack<N>>::new(N);
+    let bodies = chain.bodies();
+    // The arrays are built from their first values, not filled and then overwritten (the
+    // roots' transforms are not read: identity).
+    let mut x = [Transform::identity(); N];
+    non_root_transforms(bodies, q.as_slice(), &mut x);
+    let mut composite: [RigidInertia<T>; N] = core::array::from_fn(|i| bodies[i].inertia);
     let mut m = SMatrix::<T, N, N>::zeros();
-    crba_into(chain.bodies(), &mut d, q.as_slice(), m.as_mut_slice());
+    composite_rigid_body(bodies, &x, &mut composite, m.as_mut_slice());
     m
 }
 
@@ -55,7 +63,7 @@ pub(crate) fn mass_and_bias<T: Real, const N: usize>(
     qd: &SVector<T, N>,
 ) -> (SMatrix<T, N, N>, SVector<T, N>) {
     let mut d = RneaData::<T, Stack<N>>::new(N);
-    let mut composite = [RigidInertia::zero(); N];
+    let mut composite: [RigidInertia<T>; N] = core::array::from_fn(|i| chain.bodies()[i].inertia);
     let mut nle = SVector::<T, N>::zeros();
     let mut m = SMatrix::<T, N, N>::zeros();
     joint_transforms(chain.bodies(), q.as_slice(), &mut d.x);
@@ -75,6 +83,7 @@ pub(crate) fn mass_and_bias<T: Real, const N: usize>(
 }
 
 /// CRBA into `m` (column-major N×N).
+#[cfg_attr(not(feature = "std"), allow(dead_code))]
 #[inline(always)]
 pub(crate) fn crba_into<T: Real, S: Storage>(
     bodies: &[Body<T>],
@@ -84,7 +93,11 @@ pub(crate) fn crba_into<T: Real, S: Storage>(
 ) {
     non_root_transforms(bodies, q, d.x.as_mut());
     m.fill(T::zero());
-    composite_rigid_body(bodies, d.x.as_ref(), d.composite.as_mut(), m);
+    let composite = d.composite.as_mut();
+    for (c, b) in composite.iter_mut().zip(bodies) {
+        *c = b.inertia;
+    }
+    composite_rigid_body(bodies, d.x.as_ref(), composite, m);
 }
 
 /// ^λX_i(q) for the bodies that have a parent, into `x`: CRBA reads no root's transform
@@ -100,8 +113,9 @@ fn non_root_transforms<T: Real>(bodies: &[Body<T>], q: &[T], x: &mut [Transform<
 }
 
 /// Table 6.2 of Featherstone (2008) from the joint transforms ^λX_i(q) (the roots' are
-/// not read), into the column-major `m`, which must be zero on entry (the entries of
-/// bodies on different branches are not written).
+/// not read) and `composite` holding the bodies' own inertias I_i on entry, into the
+/// column-major `m`, which must be zero on entry (the entries of bodies on different
+/// branches are not written).
 #[inline(always)]
 pub(crate) fn composite_rigid_body<T: Real>(
     bodies: &[Body<T>],
@@ -110,9 +124,6 @@ pub(crate) fn composite_rigid_body<T: Real>(
     m: &mut [T],
 ) {
     let n = bodies.len();
-    for (c, b) in composite.iter_mut().zip(bodies) {
-        *c = b.inertia;
-    }
     for i in (0..n).rev() {
         let b = &bodies[i];
         // F = I_i^c S_i, the force that a unit q̈_i demands of subtree(i).

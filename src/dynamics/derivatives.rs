@@ -1,42 +1,55 @@
 //! Analytic derivatives of RNEA (∂τ/∂q, ∂τ/∂q̇) and of ABA (∂q̈/∂q, ∂q̈/∂q̇).
 
-use super::chain::{Body, SerialChain};
+use super::chain::{Body, SerialChain, world_axis, world_placements};
 use super::error::{DynamicsError, check_finite};
-use super::minverse::{MinverseBufs, minverse_core, with_stack_bufs};
-use super::rnea::{RneaData, rnea_into};
-use super::spatial::{Force, Motion};
+use super::minverse::{MinverseBufs, minverse_solve, with_stack_bufs};
+use super::spatial::{ArticulatedInertia, Force, Motion, RigidInertia, Transform};
 use super::storage::{Stack, Storage};
 use crate::scalar::Real;
 use nalgebra::{SMatrix, SVector, Vector3};
 
-/// The RNEA derivatives' workspace: RNEA's own, the bodies' momenta, and per body the
-/// derivatives of v, a and f along the current joint coordinate.
+/// The RNEA derivatives' workspace, every quantity in the ground frame: per body its
+/// placement ⁰X_i, joint axis J_i, velocity and acceleration, the composite inertia and
+/// its rate, the composite force, and the columns of Carpentier & Mansard's recursion.
 pub(crate) struct RneaDerivativesData<T: Real, S: Storage> {
-    pub(crate) rnea: RneaData<T, S>,
-    pub(crate) tau: S::Buf<T>,
-    pub(crate) h: S::Buf<Force<T>>,
-    pub(crate) dv_q: S::Buf<Motion<T>>,
-    pub(crate) da_q: S::Buf<Motion<T>>,
-    pub(crate) df_q: S::Buf<Force<T>>,
-    pub(crate) dv_v: S::Buf<Motion<T>>,
-    pub(crate) da_v: S::Buf<Motion<T>>,
-    pub(crate) df_v: S::Buf<Force<T>>,
+    pub(crate) o: S::Buf<Transform<T>>,
+    pub(crate) axis: S::Buf<Motion<T>>,
+    pub(crate) v: S::Buf<Motion<T>>,
+    pub(crate) a: S::Buf<Motion<T>>,
+    pub(crate) inertia: S::Buf<RigidInertia<T>>,
+    pub(crate) inertia_rate: S::Buf<RigidInertia<T>>,
+    pub(crate) momentum: S::Buf<Force<T>>,
+    pub(crate) f: S::Buf<Force<T>>,
+    pub(crate) dv_dq: S::Buf<Motion<T>>,
+    pub(crate) da_dq: S::Buf<Motion<T>>,
+    pub(crate) da_dv: S::Buf<Motion<T>>,
+    pub(crate) df_da: S::Buf<Force<T>>,
+    pub(crate) df_dq: S::Buf<Force<T>>,
+    pub(crate) df_dv: S::Buf<Force<T>>,
+    pub(crate) rate_t_axis: S::Buf<Force<T>>,
     pub(crate) in_subtree: S::Buf<bool>,
 }
 
 impl<T: Real, S: Storage> RneaDerivativesData<T, S> {
     #[inline(always)]
     pub(crate) fn new(n: usize) -> Self {
+        let (m, f, i) = (Motion::zero(), Force::zero(), RigidInertia::zero());
         Self {
-            rnea: RneaData::new(n),
-            tau: S::buf(n, T::zero()),
-            h: S::buf(n, Force::zero()),
-            dv_q: S::buf(n, Motion::zero()),
-            da_q: S::buf(n, Motion::zero()),
-            df_q: S::buf(n, Force::zero()),
-            dv_v: S::buf(n, Motion::zero()),
-            da_v: S::buf(n, Motion::zero()),
-            df_v: S::buf(n, Force::zero()),
+            o: S::buf(n, Transform::identity()),
+            axis: S::buf(n, m),
+            v: S::buf(n, m),
+            a: S::buf(n, m),
+            inertia: S::buf(n, i),
+            inertia_rate: S::buf(n, i),
+            momentum: S::buf(n, f),
+            f: S::buf(n, f),
+            dv_dq: S::buf(n, m),
+            da_dq: S::buf(n, m),
+            da_dv: S::buf(n, m),
+            df_da: S::buf(n, f),
+            df_dq: S::buf(n, f),
+            df_dv: S::buf(n, f),
+            rate_t_axis: S::buf(n, f),
             in_subtree: S::buf(n, false),
         }
     }
@@ -59,22 +72,26 @@ impl<T: Real, S: Storage> AbaDerivativesData<T, S> {
 }
 
 /// The partial derivatives ∂τ/∂q and ∂τ/∂q̇ (N×N each) of the inverse dynamics
-/// τ = RNEA(q, q̇, q̈) (∂τ/∂q̈ = M(q), see [`crba`](super::crba)), analytic: Pinocchio's
-/// `computeRNEADerivatives` (Carpentier & Mansard, "Analytical derivatives of rigid body
-/// dynamics algorithms", RSS 2018) computes the same matrices.
+/// τ = RNEA(q, q̇, q̈) (∂τ/∂q̈ = M(q), see [`crba`](super::crba)), analytic, by the
+/// algorithm of Carpentier & Mansard, "Analytical derivatives of rigid body dynamics
+/// algorithms" (RSS 2018), as Pinocchio's `computeRNEADerivatives` runs it.
 ///
-/// Here the derivatives are propagated through the body-frame recursion of
-/// Featherstone's Table 5.1 (forward-mode chain rule, exact up to rounding), one joint
-/// coordinate j at a time. With ∂(ⁱX_λ m)/∂q_i = (ⁱX_λ m) × S_i and
-/// ∂(^λX_i* f)/∂q_i = ^λX_i* (S_i ×* f), for every body i in the subtree of j:
+/// Everything is in the ground frame, where a joint axis J_i = ⁰X_i S_i moves with its
+/// ancestors' coordinates only through ∂J_i/∂q_k = J_k × J_i, so velocities,
+/// accelerations, inertias and forces of a subtree add without transforms:
 ///
-/// - ∂v_i = ⁱX_λ ∂v_λ + δ_ij (ⁱX_λ v_λ) × S_i along q_j, ⁱX_λ ∂v_λ + δ_ij S_i along q̇_j;
-/// - ∂a_i = ⁱX_λ ∂a_λ + ∂v_i × S_i q̇_i + δ_ij (ⁱX_λ a_λ) × S_i along q_j
-///   (+ δ_ij v_i × S_i instead of the last term along q̇_j);
-/// - ∂f_i = I_i ∂a_i + ∂v_i ×* I_i v_i + v_i ×* I_i ∂v_i;
+/// 1. root to leaves: v_i = v_λ + J_i q̇_i, a_i = a_λ + J_i q̈_i + v_i × J_i q̇_i
+///    (a = −g at the ground), Y_i = ⁰X_i* I_i ⁱX_0, h_i = Y_i v_i,
+///    f_i = Y_i a_i + v_i ×* h_i, and the columns ∂v_i/∂q_i = v_λ × J_i,
+///    ∂a_i/∂q_i = a_λ × J_i + v_λ × ∂v_i/∂q_i, ∂a_i/∂q̇_i = v_i × J_i + ∂v_i/∂q_i;
+/// 2. leaves to root, with Y_i, Ẏ_i = v_i ×* Y_i − Y_i v_i× + (m ↦ m ×* h_i) and F_i
+///    summed over subtree(i), and ∂F_i/∂q = Ẏ_i ∂v_i/∂q_i + Y_i ∂a_i/∂q_i + J_i ×* F_i,
+///    ∂F_i/∂q̇ = Ẏ_i J_i + Y_i ∂a_i/∂q̇_i: for k in subtree(i)
+///    ∂τ_i/∂q_k = J_iᵀ ∂F_k/∂q, ∂τ_i/∂q̇_k = J_iᵀ ∂F_k/∂q̇, and for k ≠ i
+///    ∂τ_k/∂q_i = (Y_k J_k)ᵀ ∂a_i/∂q_i + (Ẏ_kᵀ J_k)ᵀ ∂v_i/∂q_i,
+///    ∂τ_k/∂q̇_i = (Y_k J_k)ᵀ ∂a_i/∂q̇_i + (Ẏ_kᵀ J_k)ᵀ J_i — each a 6-vector dot product.
 ///
-/// then leaves to root ∂F_λ += ^λX_i* ∂F_i (+ δ_ij ^λX_i* (S_i ×* F_i) along q_j) up to
-/// the root, and ∂τ_i = S_iᵀ ∂F_i. O(N²) (a serial chain: N(N+1)/2 body steps).
+/// O(N²) with a small constant (no per-pair spatial transform).
 ///
 /// Inputs: `q`, `qd`, `qdd` (dim N). Output: (∂τ/∂q, ∂τ/∂q̇). No allocation.
 pub fn rnea_derivatives<T: Real, const N: usize>(
@@ -105,8 +122,10 @@ pub fn rnea_derivatives<T: Real, const N: usize>(
 ///
 /// ∂q̈/∂q = −M⁻¹ ∂τ/∂q |_{q̈ = ABA(q, q̇, τ)},  ∂q̈/∂q̇ = −M⁻¹ ∂τ/∂q̇ |_{q̈ = ABA(q, q̇, τ)},
 ///
-/// with M⁻¹ by [`inverse_mass_matrix`](super::inverse_mass_matrix), q̈ = M⁻¹ (τ − nle(q, q̇)) (the ABA result, by
-/// one RNEA and a product since M⁻¹ is at hand) and ∂τ by [`rnea_derivatives`].
+/// with M⁻¹ by [`inverse_mass_matrix`](super::inverse_mass_matrix)'s sweeps,
+/// q̈ = M⁻¹ (τ − nle(q, q̇)) (the ABA result, as M⁻¹ is at hand) and ∂τ by
+/// [`rnea_derivatives`]' recursion; the three share one ground-frame forward kinematics
+/// (placements, axes, inertias).
 ///
 /// Inputs: `q`, `qd`, `tau` (dim N). Output: (∂q̈/∂q, ∂q̈/∂q̇). No allocation.
 ///
@@ -172,11 +191,28 @@ pub(crate) fn aba_derivatives_into<T: Real, S: Storage>(
 ) -> Result<(), DynamicsError> {
     let [q, qd, tau] = input;
     let n = bodies.len();
-    // q̈ = M⁻¹ (τ − nle): one RNEA and a product instead of a separate ABA, as M⁻¹ is
-    // needed anyway.
-    minverse_core(bodies, minverse, q, out.minv)?;
+    let r = &mut d.rnea;
+    kinematics(bodies, r, q, qd);
+    // M⁻¹ from the same ground-frame axes and inertias (no second forward kinematics).
+    let MinverseBufs {
+        axes,
+        ia,
+        u_axis,
+        inv_d,
+        f,
+        p,
+        ..
+    } = minverse;
+    axes.copy_from_slice(r.axis.as_ref());
+    for (a, y) in ia.iter_mut().zip(r.inertia.as_ref()) {
+        *a = ArticulatedInertia::from_rigid(y);
+    }
+    minverse_solve(bodies, axes, ia, u_axis, inv_d, f, p, out.minv)?;
+    // q̈ = M⁻¹ (τ − nle), nle = RNEA(q, q̇, 0) from the same kinematics: the ABA result
+    // without a separate ABA, M⁻¹ being needed anyway.
+    accelerations(bodies, gravity, r, qd, None);
     let nle = d.nle.as_mut();
-    rnea_into(bodies, gravity, &mut d.rnea.rnea, q, qd, None, nle);
+    torques(bodies, r, nle);
     for (r, &t) in nle.iter_mut().zip(tau) {
         *r = t - *r;
     }
@@ -186,16 +222,8 @@ pub(crate) fn aba_derivatives_into<T: Real, S: Storage>(
             *o += m * b;
         }
     }
-    rnea_derivatives_into(
-        bodies,
-        gravity,
-        &mut d.rnea,
-        q,
-        qd,
-        out.ddq,
-        out.dtau_dq,
-        out.dtau_dv,
-    );
+    accelerations(bodies, gravity, r, qd, Some(out.ddq));
+    partials(bodies, r, out.dtau_dq, out.dtau_dv);
     neg_product(out.minv, out.dtau_dq, out.dddq_dq);
     neg_product(out.minv, out.dtau_dv, out.dddq_dv);
     Ok(())
@@ -218,7 +246,7 @@ fn neg_product<T: Real>(a: &[T], b: &[T], out: &mut [T]) {
     }
 }
 
-/// RNEA derivatives into the column-major `dq`, `dv`.
+/// RNEA derivatives into the column-major `dq`, `dv` (see [`rnea_derivatives`]).
 #[inline]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn rnea_derivatives_into<T: Real, S: Storage>(
@@ -231,103 +259,160 @@ pub(crate) fn rnea_derivatives_into<T: Real, S: Storage>(
     dq: &mut [T],
     dv: &mut [T],
 ) {
-    let n = bodies.len();
-    rnea_into(
-        bodies,
-        gravity,
-        &mut d.rnea,
-        q,
-        qd,
-        Some(qdd),
-        d.tau.as_mut(),
-    );
-    let (x, v, a, f) = (
-        d.rnea.x.as_ref(),
-        d.rnea.v.as_ref(),
-        d.rnea.a.as_ref(),
-        d.rnea.f.as_ref(),
-    );
-    let h = d.h.as_mut();
-    for i in 0..n {
-        h[i] = bodies[i].inertia.apply(&v[i]);
+    kinematics(bodies, d, q, qd);
+    accelerations(bodies, gravity, d, qd, Some(qdd));
+    partials(bodies, d, dq, dv);
+}
+
+/// The forward pass's part that does not depend on q̈, in the ground frame: ⁰X_i, the
+/// axis J_i = ⁰X_i S_i, v_i = v_λ + J_i q̇_i, the inertia Y_i, its momentum h_i = Y_i v_i
+/// and rate Ẏ_i = v_i ×* Y_i − Y_i v_i×, ∂v_i/∂q_i = v_λ × J_i and
+/// ∂a_i/∂q̇_i = v_i × J_i + ∂v_i/∂q_i (v_λ = 0 at a root).
+#[inline(always)]
+fn kinematics<T: Real, S: Storage>(
+    bodies: &[Body<T>],
+    d: &mut RneaDerivativesData<T, S>,
+    q: &[T],
+    qd: &[T],
+) {
+    let o = d.o.as_mut();
+    world_placements(bodies, q, o);
+    let (axis, v, inertia) = (d.axis.as_mut(), d.v.as_mut(), d.inertia.as_mut());
+    let (rate, momentum) = (d.inertia_rate.as_mut(), d.momentum.as_mut());
+    let (dv_dq, da_dv) = (d.dv_dq.as_mut(), d.da_dv.as_mut());
+    for (i, b) in bodies.iter().enumerate() {
+        let j = world_axis(b.joint, &o[i]);
+        axis[i] = j;
+        let vp = b.parent.map_or(Motion::zero(), |p| v[p]);
+        v[i] = vp + j * qd[i];
+        inertia[i] = b.inertia.transformed(&o[i]);
+        momentum[i] = inertia[i].apply(&v[i]);
+        rate[i] = inertia[i].rate(&v[i]);
+        dv_dq[i] = vp.cross(&j);
+        da_dv[i] = v[i].cross(&j) + dv_dq[i];
     }
-    let (dv_q, da_q, df_q) = (d.dv_q.as_mut(), d.da_q.as_mut(), d.df_q.as_mut());
-    let (dv_v, da_v, df_v) = (d.dv_v.as_mut(), d.da_v.as_mut(), d.df_v.as_mut());
-    let in_subtree = d.in_subtree.as_mut();
+}
+
+/// The forward pass's part that depends on q̈ (`None` for 0), in the ground frame:
+/// a_i = a_λ + J_i q̈_i + v_i × J_i q̇_i (a = −g at the ground: gravity as a base
+/// acceleration), f_i = Y_i a_i + v_i ×* h_i and ∂a_i/∂q_i = a_λ × J_i + v_λ × ∂v_i/∂q_i.
+#[inline(always)]
+fn accelerations<T: Real, S: Storage>(
+    bodies: &[Body<T>],
+    gravity: &Vector3<T>,
+    d: &mut RneaDerivativesData<T, S>,
+    qd: &[T],
+    qdd: Option<&[T]>,
+) {
+    let (axis, v, inertia, momentum) = (
+        d.axis.as_ref(),
+        d.v.as_ref(),
+        d.inertia.as_ref(),
+        d.momentum.as_ref(),
+    );
+    let (a, f, dv_dq, da_dq) = (
+        d.a.as_mut(),
+        d.f.as_mut(),
+        d.dv_dq.as_ref(),
+        d.da_dq.as_mut(),
+    );
     let a0 = Motion::new(Vector3::zeros(), -gravity);
+    for (i, b) in bodies.iter().enumerate() {
+        let j = axis[i];
+        let (vp, ap) = match b.parent {
+            Some(p) => (v[p], a[p]),
+            None => (Motion::zero(), a0),
+        };
+        a[i] = ap + v[i].cross(&(j * qd[i]));
+        if let Some(qdd) = qdd {
+            a[i] += j * qdd[i];
+        }
+        f[i] = inertia[i].apply(&a[i]) + v[i].cross_force(&momentum[i]);
+        da_dq[i] = ap.cross(&j) + vp.cross(&dv_dq[i]);
+    }
+}
+
+/// τ_i = J_iᵀ F_i with F_i the force of subtree(i) (summed into `d.f`, leaves to root;
+/// no transform, every force being in the ground frame).
+#[inline(always)]
+fn torques<T: Real, S: Storage>(
+    bodies: &[Body<T>],
+    d: &mut RneaDerivativesData<T, S>,
+    tau: &mut [T],
+) {
+    let (axis, f) = (d.axis.as_ref(), d.f.as_mut());
+    for i in (0..bodies.len()).rev() {
+        tau[i] = axis[i].dot(&f[i]);
+        if let Some(p) = bodies[i].parent {
+            let fi = f[i];
+            f[p] += fi;
+        }
+    }
+}
+
+/// The backward pass of Carpentier & Mansard (2018), Pinocchio's
+/// `ComputeRNEADerivativesBackwardStep`, leaves to root with the composite inertia Y_i,
+/// its rate Ẏ_i (plus the momentum term m ↦ m ×* h_i) and force F_i of subtree(i):
+///
+/// ∂F/∂q̈ (i) = Y_i J_i, ∂F/∂q (i) = Ẏ_i ∂v_i/∂q_i + Y_i ∂a_i/∂q_i,
+/// ∂F/∂q̇ (i) = Ẏ_i J_i + Y_i ∂a_i/∂q̇_i; for k in subtree(i):
+/// ∂τ_i/∂q_k = J_iᵀ ∂F/∂q (k), ∂τ_i/∂q̇_k = J_iᵀ ∂F/∂q̇ (k), and for k ≠ i
+/// ∂τ_k/∂q_i = ∂F/∂q̈ (k)ᵀ ∂a_i/∂q_i + (Ẏ_kᵀ J_k)ᵀ ∂v_i/∂q_i,
+/// ∂τ_k/∂q̇_i = ∂F/∂q̈ (k)ᵀ ∂a_i/∂q̇_i + (Ẏ_kᵀ J_k)ᵀ J_i; then ∂F/∂q (i) += J_i ×* F_i.
+#[inline(always)]
+fn partials<T: Real, S: Storage>(
+    bodies: &[Body<T>],
+    d: &mut RneaDerivativesData<T, S>,
+    dq: &mut [T],
+    dv: &mut [T],
+) {
+    let n = bodies.len();
+    let axis = d.axis.as_ref();
+    let (inertia, rate, momentum, f) = (
+        d.inertia.as_mut(),
+        d.inertia_rate.as_mut(),
+        d.momentum.as_mut(),
+        d.f.as_mut(),
+    );
+    let (dv_dq, da_dq, da_dv) = (d.dv_dq.as_ref(), d.da_dq.as_ref(), d.da_dv.as_ref());
+    let (df_da, df_dq, df_dv, rate_t_axis) = (
+        d.df_da.as_mut(),
+        d.df_dq.as_mut(),
+        d.df_dv.as_mut(),
+        d.rate_t_axis.as_mut(),
+    );
+    let in_subtree = d.in_subtree.as_mut();
     dq.fill(T::zero());
     dv.fill(T::zero());
-    let one = T::one();
-    for j in 0..n {
-        for i in j..n {
-            let b = &bodies[i];
-            in_subtree[i] = i == j || b.parent.is_some_and(|p| p >= j && in_subtree[p]);
-            if !in_subtree[i] {
-                continue;
-            }
-            let (pv_q, pa_q, pv_v, pa_v) = match b.parent {
-                Some(p) if i != j => (
-                    x[i].inv_act_motion(&dv_q[p]),
-                    x[i].inv_act_motion(&da_q[p]),
-                    x[i].inv_act_motion(&dv_v[p]),
-                    x[i].inv_act_motion(&da_v[p]),
-                ),
-                _ => {
-                    let (vp, ap) = match b.parent {
-                        Some(p) => (x[i].inv_act_motion(&v[p]), x[i].inv_act_motion(&a[p])),
-                        None => (Motion::zero(), x[i].inv_act_motion(&a0)),
-                    };
-                    (
-                        b.cross_axis(&vp, one),
-                        b.cross_axis(&ap, one),
-                        b.axis_motion(one),
-                        b.cross_axis(&v[i], one),
-                    )
+    for i in (0..n).rev() {
+        let j = axis[i];
+        let (y, h) = (&inertia[i], &momentum[i]);
+        let dy = |m: &Motion<T>| rate[i].apply(m) + m.cross_force(h);
+        df_da[i] = y.apply(&j);
+        df_dq[i] = dy(&dv_dq[i]) + y.apply(&da_dq[i]);
+        df_dv[i] = dy(&j) + y.apply(&da_dv[i]);
+        // Ẏ_iᵀ J_i: the rate part is symmetric, the momentum part antisymmetric.
+        rate_t_axis[i] = rate[i].apply(&j) - j.cross_force(h);
+        in_subtree[i] = true;
+        for k in i..n {
+            if k > i {
+                in_subtree[k] = bodies[k].parent.is_some_and(|p| p >= i && in_subtree[p]);
+                if !in_subtree[k] {
+                    continue;
                 }
-            };
-            dv_q[i] = pv_q;
-            da_q[i] = pa_q + b.cross_axis(&dv_q[i], qd[i]);
-            dv_v[i] = pv_v;
-            da_v[i] = pa_v + b.cross_axis(&dv_v[i], qd[i]);
-            let inertia = &b.inertia;
-            df_q[i] = inertia.apply(&da_q[i])
-                + dv_q[i].cross_force(&h[i])
-                + v[i].cross_force(&inertia.apply(&dv_q[i]));
-            df_v[i] = inertia.apply(&da_v[i])
-                + dv_v[i].cross_force(&h[i])
-                + v[i].cross_force(&inertia.apply(&dv_v[i]));
-        }
-        for i in (j + 1..n).rev() {
-            if !in_subtree[i] {
-                continue;
+                dq[k + i * n] = da_dq[i].dot(&df_da[k]) + dv_dq[i].dot(&rate_t_axis[k]);
+                dv[k + i * n] = da_dv[i].dot(&df_da[k]) + j.dot(&rate_t_axis[k]);
             }
-            let b = &bodies[i];
-            dq[i + j * n] = b.project(&df_q[i]);
-            dv[i + j * n] = b.project(&df_v[i]);
-            let p = b
-                .parent
-                .expect("a body of j's subtree other than j has a parent");
-            let (fq, fv) = (x[i].act_force(&df_q[i]), x[i].act_force(&df_v[i]));
-            df_q[p] += fq;
-            df_v[p] += fv;
+            dq[i + k * n] = j.dot(&df_dq[k]);
+            dv[i + k * n] = j.dot(&df_dv[k]);
         }
-        let b = &bodies[j];
-        dq[j + j * n] = b.project(&df_q[j]);
-        dv[j + j * n] = b.project(&df_v[j]);
-        if b.parent.is_some() {
-            let mut carry_q = x[j].act_force(&(df_q[j] + b.axis_motion(one).cross_force(&f[j])));
-            let mut carry_v = x[j].act_force(&df_v[j]);
-            let mut k = b.parent;
-            while let Some(i) = k {
-                let bi = &bodies[i];
-                dq[i + j * n] = bi.project(&carry_q);
-                dv[i + j * n] = bi.project(&carry_v);
-                if bi.parent.is_some() {
-                    carry_q = x[i].act_force(&carry_q);
-                    carry_v = x[i].act_force(&carry_v);
-                }
-                k = bi.parent;
-            }
+        df_dq[i] += j.cross_force(&f[i]);
+        if let Some(p) = bodies[i].parent {
+            let (yi, ri, hi, fi) = (inertia[i], rate[i], momentum[i], f[i]);
+            inertia[p] += yi;
+            rate[p] += ri;
+            momentum[p] += hi;
+            f[p] += fi;
         }
     }
 }

@@ -160,6 +160,27 @@ pub(crate) fn minverse_core<T: Real>(
         let b = &bodies[i];
         axes[i] = world_axis(b.joint, &o[i]);
         ia[i] = ArticulatedInertia::from_rigid(&b.inertia.transformed(&o[i]));
+    }
+    minverse_solve(bodies, axes, ia, u_axis, inv_d, fc, pc, minv)
+}
+
+/// The two sweeps of [`inverse_mass_matrix`] from the ground-frame joint axes `axes` and
+/// body inertias `ia` (overwritten by the articulated inertias), for a caller that has
+/// them already (the ABA derivatives).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn minverse_solve<T: Real>(
+    bodies: &[Body<T>],
+    axes: &[Motion<T>],
+    ia: &mut [ArticulatedInertia<T>],
+    u_axis: &mut [Force<T>],
+    inv_d: &mut [T],
+    fc: &mut [Force<T>],
+    pc: &mut [Motion<T>],
+    minv: &mut [T],
+) -> Result<(), DynamicsError> {
+    let n = bodies.len();
+    for i in 0..n {
         fc[i * n + i..(i + 1) * n].fill(Force::zero());
     }
     for i in (0..n).rev() {

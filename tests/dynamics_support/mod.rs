@@ -160,3 +160,17 @@ impl Rng {
         SVector::from_fn(|_, _| self.uniform(lo, hi))
     }
 }
+
+/// The state at which `benches/versus_pinocchio.rs`, `examples/dynamics_calls.rs` and
+/// `scripts/pinocchio-bench/bench.cpp` time the algorithms: q = linspace(−2, 2.5),
+/// q̇ = linspace(0.7, −0.9), q̈ (or τ) = linspace(−0.5, 0.8).
+pub fn linspace_state<const N: usize>() -> (SVector<f64, N>, SVector<f64, N>, SVector<f64, N>) {
+    let linspace = |a: f64, b: f64| {
+        SVector::<f64, N>::from_fn(|i, _| a + (b - a) * i as f64 / (N.max(2) - 1) as f64)
+    };
+    (
+        linspace(-2.0, 2.5),
+        linspace(0.7, -0.9),
+        linspace(-0.5, 0.8),
+    )
+}
