@@ -95,7 +95,11 @@ fn a_horizon_within_rounding_of_a_whole_number_of_intervals_is_that_number() {
     let cl = sc.closed_loop(PaperMethod::Proposed).unwrap();
     // 0.504 s: 50.4 intervals, rounded up (not to the nearest) to 51.
     for (t_final, samples) in [(0.5 + 1e-12, 51), (0.505, 52), (0.504, 52)] {
-        let cfg = SimConfig::new(t_final, 0.01, Integrator::DormandPrince(tol)).unwrap();
+        // A broken law that collapses the step fails fast (10⁵ steps) instead of crawling.
+        let cfg = SimConfig::new(t_final, 0.01, Integrator::DormandPrince(tol))
+            .unwrap()
+            .with_step_limit(100_000)
+            .unwrap();
         let traj = cl.simulate(sc.initial_state(), &cfg).unwrap();
         assert_eq!(traj.len(), samples, "t_final = {t_final}");
     }

@@ -151,7 +151,8 @@ fn adaptive_dormand_prince_meets_its_tolerance_and_lands_on_the_end() {
                 min_step: 1e-12,
                 max_step: 0.5,
             };
-            let mut dp = DormandPrince::new(tol).unwrap();
+            // A broken step controller fails fast instead of crawling towards min_step.
+            let mut dp = DormandPrince::new(tol).unwrap().with_step_limit(1_000_000);
             let y = dp.advance(&mut f, 0.0, (p.exact)(0.0), p.t_end).unwrap();
             let err = (y - (p.exact)(p.t_end)).amax();
             // A local-error controller: the global error is within a few hundred tolerances.
@@ -546,4 +547,36 @@ fn a_collapsing_adaptive_step_is_a_typed_failure() {
         }
         other => panic!("expected a step-size underflow, got {other:?}"),
     }
+}
+
+#[test]
+fn the_adaptive_step_limit_stops_a_run_where_it_is_reached() {
+    // ẏ = −y from 1 on [0, 10] at rtol = 1e-10 and max_step = 0.1 takes at least 100
+    // accepted steps; with a limit of 40 it stops after 40 tried steps, at the time and
+    // state reached, which are on the exact solution e^{−t}.
+    let mut f = |_t: f64, y: &SVector<f64, 1>| Ok::<_, ()>(-*y);
+    let tol = Tolerances {
+        rtol: 1e-10,
+        atol: 1e-12,
+        initial_step: 1e-3,
+        min_step: 1e-9,
+        max_step: 0.1,
+    };
+    let mut dp = DormandPrince::new(tol).unwrap().with_step_limit(40);
+    match dp.advance(&mut f, 0.0, SVector::<f64, 1>::new(1.0), 10.0) {
+        Err(slidemode::sim::ode::AdaptiveFailure::StepLimit { t, y, steps }) => {
+            assert_eq!(steps, 40);
+            assert_eq!(dp.stats().accepted + dp.stats().rejected, 40);
+            assert!(t > 0.0 && t < 10.0, "t = {t}");
+            assert!((y[0] - (-t).exp()).abs() < 1e-8, "y({t}) = {}", y[0]);
+        }
+        other => panic!("expected the step limit, got {other:?}"),
+    }
+    // Without the limit (or with a generous one) the same run completes.
+    let mut dp = DormandPrince::new(tol).unwrap().with_step_limit(10_000);
+    let y = dp
+        .advance(&mut f, 0.0, SVector::<f64, 1>::new(1.0), 10.0)
+        .unwrap();
+    assert!((y[0] - (-10.0f64).exp()).abs() < 1e-9);
+    assert!(dp.stats().accepted >= 100);
 }

@@ -37,7 +37,10 @@ fn harmonic_oscillator_exact_solution() {
         "rk4 {}",
         y[0] - 10f64.cos()
     );
-    let mut dp = DormandPrince::new(tol(1e-10, 1e-12)).unwrap();
+    // A broken step controller fails fast instead of crawling towards min_step.
+    let mut dp = DormandPrince::new(tol(1e-10, 1e-12))
+        .unwrap()
+        .with_step_limit(1_000_000);
     let y = dp
         .advance(&mut f, 0.0, Vector2::new(1.0, 0.0), 10.0)
         .unwrap();

@@ -188,6 +188,46 @@ fn adaptive_step_collapse_is_reported() {
 }
 
 #[test]
+fn a_run_past_its_step_limit_fails_with_its_trajectory_so_far() {
+    // The article's closed loop under Dormand–Prince (max_step 1e-3: at least 1000 steps
+    // for 1 s) with a limit of 200 steps: a typed failure before t = 1, naming the limit,
+    // with what was recorded up to it; a zero limit is refused.
+    let sc = PaperScenario::<f64>::paper();
+    let cl = sc.closed_loop(PaperMethod::Ref24).unwrap();
+    let tol = Tolerances {
+        rtol: 1e-6,
+        atol: 1e-9,
+        initial_step: 1e-4,
+        min_step: 1e-12,
+        max_step: 1e-3,
+    };
+    let cfg = SimConfig::new(1.0, 0.01, Integrator::DormandPrince(tol)).unwrap();
+    // The default: 100 × t_final / max_step = 10⁵, below the floor of 10⁷.
+    assert_eq!(
+        cfg.step_limit(),
+        Some(slidemode::sim::DEFAULT_STEP_LIMIT_FLOOR)
+    );
+    let long = SimConfig::new(1e6, 1.0, Integrator::DormandPrince(tol)).unwrap();
+    assert_eq!(long.step_limit(), Some(100_000_000_000));
+    let rk4 = SimConfig::rk4(1.0, 1e-3).unwrap();
+    assert_eq!(rk4.with_step_limit(5).unwrap().step_limit(), None);
+    assert!(cfg.with_step_limit(0).is_err());
+    let limited = cfg.with_step_limit(200).unwrap();
+    assert_eq!(limited.step_limit(), Some(200));
+    let err = cl.simulate(sc.initial_state(), &limited).unwrap_err();
+    assert_eq!(err.kind(), FailureKind::StepLimit { steps: 200 });
+    assert!(err.time() > 0.0 && err.time() < 1.0, "t = {}", err.time());
+    let traj = err.trajectory();
+    assert!(!traj.is_empty() && traj.last().unwrap().t <= err.time());
+    assert!(err.to_string().contains("limit of 200 steps"), "{err}");
+    // The same run with room to spare completes.
+    let done = cl
+        .simulate(sc.initial_state(), &cfg.with_step_limit(1_000_000).unwrap())
+        .unwrap();
+    assert!((done.last().unwrap().t - 1.0).abs() < 1e-12);
+}
+
+#[test]
 fn deserialised_parameters_are_validated_too() {
     let law = modified(|_| {}).unwrap();
     let json = serde_json::to_string(&law).unwrap();

@@ -297,6 +297,9 @@ impl<P, C, R> ClosedLoop<P, C, R> {
                 let mut y = y0;
                 rec.record_evaluated(self, T::zero(), &y)?;
                 let mut dp = DormandPrince::prevalidated(tol);
+                if let Some(steps) = cfg.step_limit() {
+                    dp = dp.with_step_limit(steps);
+                }
                 let mut f = |t, y: &StateOf<T, N, C>| self.derivative(t, y);
                 for k in 1..=n {
                     let t0 = time_at(k - 1, cfg.output_interval(), cfg.t_final());
@@ -308,6 +311,9 @@ impl<P, C, R> ClosedLoop<P, C, R> {
                         }
                         AdaptiveFailure::StepSizeUnderflow { t, y, h } => {
                             rec.fail(FailureKind::StepSizeUnderflow { h }, t, &y)
+                        }
+                        AdaptiveFailure::StepLimit { t, y, steps } => {
+                            rec.fail(FailureKind::StepLimit { steps }, t, &y)
                         }
                     })?;
                     rec.check(t1, &y, || {

@@ -59,7 +59,12 @@ pub struct SimConfig<T> {
     integrator: Integrator<T>,
     divergence_bound: T,
     memory_limit: usize,
+    step_limit: Option<usize>,
 }
+
+/// The least default step limit of the adaptive integrator ([`SimConfig::step_limit`]):
+/// 10⁷ steps, seconds to a minute for the crate's arms.
+pub const DEFAULT_STEP_LIMIT_FLOOR: usize = 10_000_000;
 
 /// The default cap on a run's recording: 4 GiB.
 pub const DEFAULT_MEMORY_LIMIT: usize = 4 << 30;
@@ -194,6 +199,7 @@ impl<T: Real> SimConfig<T> {
             integrator,
             divergence_bound: lit(1e6),
             memory_limit: DEFAULT_MEMORY_LIMIT,
+            step_limit: None,
         })
     }
 
@@ -213,6 +219,33 @@ impl<T: Real> SimConfig<T> {
     pub fn with_memory_limit(mut self, bytes: usize) -> Self {
         self.memory_limit = bytes;
         self
+    }
+
+    /// Caps the steps (accepted and rejected) the adaptive integrator
+    /// ([`Integrator::DormandPrince`]) may try over the whole run (≥ 1): a run that needs
+    /// more fails with [`FailureKind::StepLimit`](super::FailureKind::StepLimit), its time,
+    /// state and trajectory so far, instead of crawling at a collapsing step size (a job
+    /// array's task that hangs until its wall-time limit). The fixed-step integrators
+    /// ignore it. The default is [`step_limit`](Self::step_limit)'s.
+    pub fn with_step_limit(mut self, steps: usize) -> Result<Self, ParamError> {
+        check::at_least_one("step_limit", steps)?;
+        self.step_limit = Some(steps);
+        Ok(self)
+    }
+
+    /// The adaptive integrator's step limit (`None` for the fixed-step integrators): the
+    /// one set by [`with_step_limit`](Self::with_step_limit), else 100 times the fewest
+    /// steps the run can take (t_final / max_step), and at least
+    /// [`DEFAULT_STEP_LIMIT_FLOOR`].
+    pub fn step_limit(&self) -> Option<usize> {
+        let Integrator::DormandPrince(tol) = self.integrator else {
+            return None;
+        };
+        Some(self.step_limit.unwrap_or_else(|| {
+            let fewest = step_count(to_f64(self.t_final), to_f64(tol.max_step));
+            // Saturating: an f64 past usize::MAX converts to usize::MAX.
+            DEFAULT_STEP_LIMIT_FLOOR.max((100.0 * fewest) as usize)
+        }))
     }
 
     /// The recording's memory cap in bytes.

@@ -38,6 +38,12 @@ pub enum FailureKind<T> {
         /// The rejected step.
         h: T,
     },
+    /// The adaptive integrator tried as many steps as
+    /// [`SimConfig::with_step_limit`](super::SimConfig::with_step_limit) allows.
+    StepLimit {
+        /// Steps tried (accepted and rejected).
+        steps: usize,
+    },
 }
 
 /// The details of a failed run.
@@ -123,6 +129,10 @@ impl<T: Real, const N: usize> fmt::Display for SimFailure<T, N> {
                 f,
                 "adaptive step size fell to {:.3e} below its minimum",
                 to_f64(h)
+            )?,
+            FailureKind::StepLimit { steps } => write!(
+                f,
+                "the adaptive integrator reached its limit of {steps} steps"
             )?,
         }
         write!(

@@ -9,8 +9,8 @@ mod trajectory;
 
 pub use closed_loop::{ClosedLoop, LoopEvaluation, LoopState, StateOf};
 pub use config::{
-    DEFAULT_MEMORY_LIMIT, Integrator, MAX_SAMPLES, MAX_STEPS, MAX_SUBSTEPS, SimConfig,
-    SimConfigFields,
+    DEFAULT_MEMORY_LIMIT, DEFAULT_STEP_LIMIT_FLOOR, Integrator, MAX_SAMPLES, MAX_STEPS,
+    MAX_SUBSTEPS, SimConfig, SimConfigFields,
 };
 pub use error::{FailureKind, SimError, SimFailure};
 pub use ode::{OdeState, StepStats, Tolerances};

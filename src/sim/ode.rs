@@ -109,6 +109,15 @@ pub enum AdaptiveFailure<T, S, E> {
         /// The step that was still rejected.
         h: T,
     },
+    /// The step limit ([`DormandPrince::with_step_limit`]) was reached before t1.
+    StepLimit {
+        /// Time reached.
+        t: T,
+        /// State reached.
+        y: S,
+        /// The limit: steps tried, accepted and rejected, since the integrator was made.
+        steps: usize,
+    },
 }
 
 // Dormand & Prince (1980), "A family of embedded Runge-Kutta formulae",
@@ -212,6 +221,7 @@ pub struct DormandPrince<T, S> {
     h: T,
     k1: Option<S>,
     stats: StepStats,
+    step_limit: Option<usize>,
 }
 
 impl<T: Real, S: OdeState<T>> DormandPrince<T, S> {
@@ -228,7 +238,17 @@ impl<T: Real, S: OdeState<T>> DormandPrince<T, S> {
             h: tol.initial_step,
             k1: None,
             stats: StepStats::default(),
+            step_limit: None,
         }
+    }
+
+    /// Fails with [`AdaptiveFailure::StepLimit`] once `steps` steps (accepted and
+    /// rejected, counted since the integrator was made) have been tried: a stiff or
+    /// broken right-hand side can otherwise shrink the step towards `min_step` and crawl
+    /// for hours without failing. No limit by default.
+    pub fn with_step_limit(mut self, steps: usize) -> Self {
+        self.step_limit = Some(steps);
+        self
     }
 
     /// Accepted/rejected step counts so far.
@@ -254,6 +274,14 @@ impl<T: Real, S: OdeState<T>> DormandPrince<T, S> {
         };
         let eps = (t1 - t0).abs() * lit(1e-12);
         while t1 - t > eps {
+            if self
+                .step_limit
+                .is_some_and(|m| self.stats.accepted + self.stats.rejected >= m)
+            {
+                self.k1 = None;
+                let steps = self.stats.accepted + self.stats.rejected;
+                return Err(AdaptiveFailure::StepLimit { t, y, steps });
+            }
             let last = self.h >= t1 - t;
             let h = if last { t1 - t } else { self.h };
             // A step below t's resolution would never advance t: fail, not spin.
