@@ -54,7 +54,11 @@ fn inner_loop_and_runs_do_not_allocate_per_step() {
             if matches!(integrator, Integrator::DormandPrince(_)) && method == PaperMethod::Ref24 {
                 continue; // sgn switching makes the adaptive step collapse (see STYLE.md)
             }
-            let cfg = SimConfig::new(2.0, 0.01, integrator).unwrap();
+            // 10⁵ steps: a broken integrator fails fast instead of crawling at min_step.
+            let cfg = SimConfig::new(2.0, 0.01, integrator)
+                .unwrap()
+                .with_step_limit(100_000)
+                .unwrap();
             let (n, traj) = count(|| cl.simulate(sc.initial_state(), &cfg).unwrap());
             assert_eq!(traj.len(), 201);
             // The trajectory's three buffers (samples, signal names, signal values).
