@@ -9,6 +9,8 @@
 #                                            # `scoped`, the group's tests again: after
 #                                            # adding tests there, in seconds per mutant)
 #   scripts/mutants.sh summary               # caught / viable per group and per module
+#   scripts/mutants.sh record                # this machine's finished outputs, as committed
+#                                            # records in docs/mutants/ (a few KB each)
 #   scripts/mutants.sh all                   # every group, then every recheck, then the summary
 #
 # Why groups: cargo-mutants rebuilds every test target of the package for each mutant
@@ -18,7 +20,11 @@
 # full suite too), so a mutant costs seconds, not a minute; `recheck` then gives each
 # survivor the whole suite, so the score is that of `cargo test --all-features`.
 #
-# Output: mutants.out/GROUP[-K-of-N]/mutants.out/{outcomes.json,caught.txt,missed.txt,…}.
+# Output: mutants.out/GROUP[-K-of-N]/mutants.out/{outcomes.json,caught.txt,missed.txt,…},
+# and mutants.out/…/commit (the commit it ran on). `record` copies the verdicts to
+# docs/mutants/OUTPUT@COMMIT.tsv; summary and recheck read both, and a verdict counts while
+# its mutant's file is unchanged since that commit (scripts/mutants_records.py), so shards
+# run on different machines and days add up.
 # MUTANTS_ARGS adds options (e.g. "--in-place" to reuse ./target instead of a copy).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -69,6 +75,7 @@ run_group() {
         shard=(--shard "$2/$3")
     fi
     mkdir -p "$out"
+    stamp_commit "$out"
     local files targets
     mapfile -t files < <(file_args "$g")
     mapfile -t targets < <(target_args "$g")
@@ -76,86 +83,36 @@ run_group() {
     cargo mutants "${shard[@]}" "${files[@]}" "${targets[@]}" --output "$out" ${MUTANTS_ARGS:-} || true
 }
 
-# The survivors (missed, timed out) of every output of the group, and only those,
-# re-tested in OUT-recheck (the scoped run's record stays). MUTANTS_SKIP_TIMEOUTS=1 leaves
-# the timed-out ones out (each costs a minute or more and times out again unless the code
-# changed). A survivor whose line has moved since is not found: run the group again.
+# The group's survivors (missed, timed out: the latest verdict of each mutant, from this
+# machine's outputs or the committed records) re-tested in mutants.out/GROUP-recheck.
+# MUTANTS_SKIP_TIMEOUTS=1 leaves the timed-out ones out (each costs a minute or more and
+# times out again unless the code changed).
 recheck_group() {
-    local g=$1 out
+    local g=$1 out="mutants.out/$1-recheck"
     need_group "$g"
     local files tests=(--all-features) names
     mapfile -t files < <(file_args "$g")
     [ "${2:-}" = scoped ] && mapfile -t tests < <(target_args "$g")
-    for out in mutants.out/"$g" mutants.out/"$g"-*-of-*; do
-        [[ $out == *-recheck* ]] && continue
-        [ -f "$out/mutants.out/outcomes.json" ] || continue
-        local lists=("$out/mutants.out/missed.txt")
-        [ -z "${MUTANTS_SKIP_TIMEOUTS:-}" ] && lists+=("$out/mutants.out/timeout.txt")
-        mapfile -t names < <(cat "${lists[@]}" 2>/dev/null | python3 -c 'import re, sys
+    mapfile -t names < <(records survivors "$g" | python3 -c 'import re, sys
 for line in sys.stdin:
-    if line.strip():
-        print("--re=^" + re.escape(line.rstrip("\n")) + "$")')
-        [ ${#names[@]} -gt 0 ] || continue
-        rm -rf "$out-recheck"
-        # shellcheck disable=SC2086
-        cargo mutants "${files[@]}" "${tests[@]}" "${names[@]}" --output "$out-recheck" ${MUTANTS_ARGS:-} || true
-    done
+    print("--re=^" + re.escape(line.rstrip("\n")) + "$")')
+    [ ${#names[@]} -gt 0 ] || { echo "$g: no survivors to recheck"; return 0; }
+    rm -rf "$out"
+    mkdir -p "$out"
+    stamp_commit "$out"
+    # shellcheck disable=SC2086
+    cargo mutants "${files[@]}" "${tests[@]}" "${names[@]}" --output "$out" ${MUTANTS_ARGS:-} || true
 }
 
-summary() {
-    python3 - "$(groups)" <<'PY'
-import fnmatch, glob, json, os, subprocess, sys
-table = [line.split("|") for line in sys.argv[1].splitlines()]
-groups = [g for g, _, _ in table]
-# Only mutants the code still has count: one changed since its run (or excluded as
-# equivalent in .cargo/mutants.toml since) is left out; run it again to count it.
-current = set(subprocess.run(["cargo", "mutants", "--list"], capture_output=True, text=True,
-                             check=True).stdout.splitlines())
-final = {}
-for g in groups:
-    outs = [d for d in glob.glob(f"mutants.out/{g}") + glob.glob(f"mutants.out/{g}-*-of-*")
-            if "-recheck" not in d]
-    # A recheck's verdict (the latest's, for several) replaces the scoped run's.
-    rechecks = sorted((r for d in outs for r in glob.glob(f"{d}-recheck*")), key=os.path.getmtime)
-    for d in outs + rechecks:
-        f = f"{d}/mutants.out/outcomes.json"
-        if not os.path.isfile(f):
-            continue
-        for o in json.load(open(f)).get("outcomes", []):
-            s = o.get("scenario")
-            if isinstance(s, dict) and "Mutant" in s and s["Mutant"]["name"] in current:
-                m = s["Mutant"]
-                final[m["name"]] = (g, m["file"], o.get("summary", "?"))
-# Mutants of each group's files that no run has reached yet.
-listed = {}
-for name in current:
-    path = name.split(":", 1)[0]
-    g = next((g for g, files, _ in table if any(fnmatch.fnmatch(path, f) for f in files.split())), "?")
-    listed.setdefault(g, set()).add(name)
-not_run = {g: len(names - final.keys()) for g, names in listed.items()}
-def module(path):
-    parts = path.split("/")
-    return "/".join(parts[:2]) if len(parts) > 2 else path
-rows = {}
-for g, path, s in final.values():
-    for k in (("group", g), ("module", module(path)), ("crate", "all")):
-        c = rows.setdefault(k, {})
-        c[s] = c.get(s, 0) + 1
-def line(name, c):
-    caught, missed, timeout, unviable = (c.get(k, 0) for k in ("CaughtMutant", "MissedMutant", "Timeout", "Unviable"))
-    viable = caught + missed + timeout
-    pct = f"{100 * caught / viable:5.1f} %" if viable else "    —"
-    return f"{name:28} caught {caught:5} / viable {viable:5} = {pct}  (missed {missed}, timeout {timeout}, unviable {unviable})"
-for kind in ("group", "module", "crate"):
-    print(f"by {kind}:")
-    for (k, name), c in sorted(rows.items()):
-        if k == kind:
-            print("  " + line(name, c))
-print("not run yet:", ", ".join(f"{g} {n}" for g, n in sorted(not_run.items()) if n) or "none",
-      f"(of {len(current)} mutants)")
-print("timeouts count as not caught")
-PY
+# The commit an output ran on, and whether the tree had uncommitted changes (`record` keeps
+# only clean runs: a verdict must name the code it measured).
+stamp_commit() {
+    local state=clean
+    [ -z "$(git status --porcelain -- src tests examples Cargo.toml .cargo)" ] || state=dirty
+    echo "$(git rev-parse HEAD) $state" > "$1/commit"
 }
+
+records() { python3 scripts/mutants_records.py "$(groups)" "$@"; }
 
 case "${1:-}" in
 list)
@@ -167,11 +124,12 @@ list)
     ;;
 run) shift; run_group "$@" ;;
 recheck) shift; recheck_group "$@" ;;
-summary) summary ;;
+summary) records summary ;;
+record) records record ;;
 all)
     for g in $(groups | cut -d'|' -f1); do run_group "$g"; done
     for g in $(groups | cut -d'|' -f1); do recheck_group "$g"; done
-    summary
+    records summary
     ;;
 *)
     sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'

@@ -71,11 +71,36 @@ fn a_deserialised_simulation_config_is_validated_like_a_constructed_one() {
             r#"{"t_final": 2.0, "output_interval": 0.01, "integrator": {"Rk4": {"step": 0.001}}, "stepp": 1}"#,
             "stepp",
         ),
+        (
+            r#"{"t_final": 2.0, "output_interval": 0.01, "integrator": {"Rk4": {"step": 0.001}}, "step_limit": 0}"#,
+            "step_limit",
+        ),
     ];
     for (json, name) in bad {
         let e = sim(json).unwrap_err().to_string();
         assert!(e.contains(name), "{json}: {e}");
     }
+}
+
+#[test]
+fn a_deserialised_simulation_config_keeps_its_memory_and_step_limits() {
+    let dopri = r#""integrator": {"DormandPrince": {"rtol": 1e-6, "atol": 1e-9, "initial_step": 1e-3, "min_step": 1e-12, "max_step": 0.1}}"#;
+    let cfg = sim(&format!(
+        r#"{{"t_final": 2.0, "output_interval": 0.01, {dopri}, "memory_limit": 4096, "step_limit": 500}}"#
+    ))
+    .unwrap();
+    assert_eq!(cfg.memory_limit(), 4096);
+    assert_eq!(cfg.step_limit(), Some(500));
+    assert_eq!(sim(&serde_json::to_string(&cfg).unwrap()).unwrap(), cfg);
+    // Absent, they take the constructor's defaults: 4 GiB, and 100 × t_final / max_step
+    // (2000 steps here) raised to the floor of 10⁷.
+    let cfg = sim(&format!(
+        r#"{{"t_final": 2.0, "output_interval": 0.01, {dopri}}}"#
+    ))
+    .unwrap();
+    assert_eq!(cfg.memory_limit(), 4 << 30);
+    assert_eq!(cfg.step_limit(), Some(10_000_000));
+    assert!(!serde_json::to_string(&cfg).unwrap().contains("step_limit"));
 }
 
 #[test]

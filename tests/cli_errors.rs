@@ -301,3 +301,46 @@ fn bad_uncertainty_tables() {
         "10:1: plant.uncertainty: expected a number (global α)",
     );
 }
+
+/// The proposed row's `[simulation]` as Dormand–Prince with `step_limit = LIMIT`.
+fn dormand_prince_limit(limit: &str) -> String {
+    format!(
+        "integrator = \"dormand_prince\"\nrecord_interval = 1e-3\nrtol = 1e-6\natol = 1e-9\n\
+         initial_step = 1e-4\nmin_step = 1e-12\nmax_step = 1e-2\nstep_limit = {limit}\n"
+    )
+}
+
+#[test]
+fn a_step_limit_of_zero_is_located() {
+    case(
+        "step-limit-zero",
+        "integrator = \"rk4\"\nstep = 1e-4\n",
+        &dormand_prince_limit("0"),
+        "55:1: simulation.step_limit: invalid parameter `step_limit` = 0: must be >= 1",
+    );
+}
+
+/// A run that needs more steps than its limit fails (exit 1) with the time and the number
+/// of steps, and writes nothing.
+#[test]
+fn a_run_past_its_step_limit_fails_and_writes_nothing() {
+    let d = scratch("step-limit-reached");
+    let f = variant(
+        &d,
+        "x.toml",
+        "integrator = \"rk4\"\nstep = 1e-4\n",
+        &dormand_prince_limit("50"),
+    );
+    let out = d.join("out");
+    let o = bin()
+        .arg("run")
+        .arg(&f)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .expect("spawn");
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("reached its limit of 50 steps"), "{err}");
+    assert!(!out.exists(), "wrote {}", out.display());
+}

@@ -89,6 +89,16 @@ pub struct SimConfigFields<T: Real> {
     /// The divergence bound (10⁶ when absent).
     #[cfg_attr(feature = "serde", serde(default = "default_divergence_bound"))]
     pub divergence_bound: T,
+    /// The recording's memory cap in bytes ([`DEFAULT_MEMORY_LIMIT`] when absent).
+    #[cfg_attr(feature = "serde", serde(default = "default_memory_limit"))]
+    pub memory_limit: usize,
+    /// The adaptive integrator's step limit (≥ 1; the default rule of
+    /// [`SimConfig::step_limit`] when absent).
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Option::is_none")
+    )]
+    pub step_limit: Option<usize>,
 }
 
 #[cfg(feature = "serde")]
@@ -96,11 +106,21 @@ fn default_divergence_bound<T: Real>() -> T {
     lit(1e6)
 }
 
+#[cfg(feature = "serde")]
+fn default_memory_limit() -> usize {
+    DEFAULT_MEMORY_LIMIT
+}
+
 impl<T: Real> TryFrom<SimConfigFields<T>> for SimConfig<T> {
     type Error = ParamError;
     fn try_from(f: SimConfigFields<T>) -> Result<Self, ParamError> {
-        Self::new(f.t_final, f.output_interval, f.integrator)?
-            .with_divergence_bound(f.divergence_bound)
+        let c = Self::new(f.t_final, f.output_interval, f.integrator)?
+            .with_divergence_bound(f.divergence_bound)?
+            .with_memory_limit(f.memory_limit);
+        match f.step_limit {
+            Some(steps) => c.with_step_limit(steps),
+            None => Ok(c),
+        }
     }
 }
 
@@ -111,6 +131,8 @@ impl<T: Real> From<SimConfig<T>> for SimConfigFields<T> {
             output_interval: c.output_interval,
             integrator: c.integrator,
             divergence_bound: c.divergence_bound,
+            memory_limit: c.memory_limit,
+            step_limit: c.step_limit,
         }
     }
 }

@@ -312,6 +312,11 @@ pub enum SimulationSpec {
         min_step: f64,
         /// Largest step (s).
         max_step: f64,
+        /// Most steps (accepted and rejected) over the run, default
+        /// [`SimConfig::step_limit`]'s rule: a run that needs more fails (exit 1) with its
+        /// time and state instead of crawling.
+        #[serde(default)]
+        step_limit: Option<usize>,
     },
 }
 
@@ -976,8 +981,9 @@ fn sim_config(s: &SimulationSpec) -> Result<(SimConfig<f64>, &'static str), Tree
             initial_step,
             min_step,
             max_step,
-        } => (
-            SimConfig::new(
+            step_limit,
+        } => {
+            let c = SimConfig::new(
                 t_final,
                 record_interval,
                 Integrator::DormandPrince(Tolerances {
@@ -988,9 +994,13 @@ fn sim_config(s: &SimulationSpec) -> Result<(SimConfig<f64>, &'static str), Tree
                     max_step,
                 }),
             )
-            .map_err(sim)?,
-            "dormand_prince",
-        ),
+            .map_err(&sim)?;
+            let c = match step_limit {
+                Some(steps) => c.with_step_limit(steps).map_err(&sim)?,
+                None => c,
+            };
+            (c, "dormand_prince")
+        }
     })
 }
 
