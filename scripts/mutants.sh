@@ -3,7 +3,9 @@
 # 2-core machine. Not part of .ci/run: the whole crate takes many hours (docs/testing.md).
 #
 #   scripts/mutants.sh list                  # the groups, their files and mutant counts
-#   scripts/mutants.sh run GROUP [K N]       # one group (or its shard K of N: a job-array task)
+#   scripts/mutants.sh run GROUP [K N]       # one group (or its shard K of N: a job-array task);
+#                                            # MUTANTS_PENDING=1: only its mutants that have no
+#                                            # verdict yet (here or in the committed records)
 #   scripts/mutants.sh recheck GROUP [scoped]  # re-test that group's survivors against the
 #                                            # whole `cargo test --all-features` (or, with
 #                                            # `scoped`, the group's tests again: after
@@ -35,7 +37,8 @@ groups() {
 laws|src/laws/*.rs src/adaptation/*.rs|lib laws laws_families laws_families_closed_loop verify_laws verify_laws_families verify_saturation verify_closed_loop boundaries any_states forwarding validation verify_paper alloc_laws bad_inputs component_state observer
 surfaces|src/surfaces/*.rs|lib surfaces verify_surfaces surfaces_closed_loop surfaces_alloc any_states forwarding validation component_state integrator_suite bad_inputs verify_paper
 observers|src/observers/*.rs|lib observers observers_closed_loop verify_observers observers_alloc observer verify_observer any_states forwarding validation bad_inputs verify_paper
-verify|src/verify/*.rs|lib verify_laws verify_laws_families verify_surfaces verify_observers verify_observer verify_closed_loop verify_paper verify_plant verify_saturation verify_alloc
+verify|src/verify/adaptive.rs src/verify/closed_loop.rs src/verify/counterexample.rs src/verify/gain_bound.rs src/verify/guarantee.rs src/verify/guarantees.rs src/verify/guarantees_laws.rs src/verify/harness.rs src/verify/mod.rs src/verify/model.rs src/verify/observer.rs src/verify/quadrature.rs src/verify/reaching.rs src/verify/runner.rs src/verify/saturated_gain.rs src/verify/strategies.rs src/verify/super_twisting.rs src/verify/surface.rs|lib verify_laws verify_laws_families verify_surfaces verify_observer verify_closed_loop verify_paper verify_plant verify_saturation verify_alloc verify_configs
+verify-observers|src/verify/observer_convergence.rs src/verify/chen.rs|lib verify_observers verify_observer verify_configs
 dynamics|src/dynamics/*.rs|lib dynamics_alloc dynamics_dh dynamics_errors dynamics_reference dynamics_runtime dynamics_spatial dynamics_tree dynamics_two_link urdf_errors urdf_limits urdf_reference fuzz_regressions link_uncertainty
 core|src/sim/*.rs src/controller/*.rs src/state.rs src/model.rs src/error.rs src/reference.rs src/context.rs src/scalar.rs|lib integrators integrator_suite alloc_sim component_state bad_inputs validation boundaries verify_paper observer laws paper_example nonideal
 plants|src/plants/*.rs src/sensors/*.rs|lib nonideal alloc_nonideal verify_plant verify_saturation link_uncertainty dynamics_two_link verify_paper observer
@@ -76,11 +79,15 @@ run_group() {
     fi
     mkdir -p "$out"
     stamp_commit "$out"
-    local files targets
+    local files targets pending=()
     mapfile -t files < <(file_args "$g")
     mapfile -t targets < <(target_args "$g")
+    if [ -n "${MUTANTS_PENDING:-}" ]; then
+        mapfile -t pending < <(records pending "$g" | as_re_args)
+        [ ${#pending[@]} -gt 0 ] || { echo "$g: every mutant has a verdict"; return 0; }
+    fi
     # shellcheck disable=SC2086
-    cargo mutants "${shard[@]}" "${files[@]}" "${targets[@]}" --output "$out" ${MUTANTS_ARGS:-} || true
+    cargo mutants "${shard[@]}" "${files[@]}" "${targets[@]}" "${pending[@]}" --output "$out" ${MUTANTS_ARGS:-} || true
 }
 
 # The group's survivors (missed, timed out: the latest verdict of each mutant, from this
@@ -93,9 +100,7 @@ recheck_group() {
     local files tests=(--all-features) names
     mapfile -t files < <(file_args "$g")
     [ "${2:-}" = scoped ] && mapfile -t tests < <(target_args "$g")
-    mapfile -t names < <(records survivors "$g" | python3 -c 'import re, sys
-for line in sys.stdin:
-    print("--re=^" + re.escape(line.rstrip("\n")) + "$")')
+    mapfile -t names < <(records survivors "$g" | as_re_args)
     [ ${#names[@]} -gt 0 ] || { echo "$g: no survivors to recheck"; return 0; }
     rm -rf "$out"
     mkdir -p "$out"
@@ -113,6 +118,13 @@ stamp_commit() {
 }
 
 records() { python3 scripts/mutants_records.py "$(groups)" "$@"; }
+
+# Mutant names (one per line) as --re arguments matching exactly those mutants.
+as_re_args() {
+    python3 -c 'import re, sys
+for line in sys.stdin:
+    print("--re=^" + re.escape(line.rstrip("\n")) + "$")'
+}
 
 case "${1:-}" in
 list)

@@ -4,6 +4,7 @@
     mutants_records.py GROUPS summary            caught / viable per group, module, crate
     mutants_records.py GROUPS survivors GROUP    names of the group's missed (and timed-out,
                                                  unless MUTANTS_SKIP_TIMEOUTS is set) mutants
+    mutants_records.py GROUPS pending GROUP      names of the group's mutants with no verdict yet
     mutants_records.py GROUPS record             this machine's finished outputs → docs/mutants/
 
 GROUPS is scripts/mutants.sh's group table (name|file globs|test targets per line).
@@ -143,6 +144,14 @@ def survivors(group):
             print(name)
 
 
+def pending(group):
+    table = group_table()
+    current, final, _ = final_verdicts()
+    for name in sorted(current - final.keys()):
+        if group_of(table, name.split(":", 1)[0]) == group:
+            print(name)
+
+
 def record():
     """Each finished output that names its commit, as docs/mutants/OUTPUT@COMMIT.tsv."""
     os.makedirs(RECORDS, exist_ok=True)
@@ -176,6 +185,8 @@ if __name__ == "__main__":
         summary()
     elif command == "survivors" and len(sys.argv) == 4:
         survivors(sys.argv[3])
+    elif command == "pending" and len(sys.argv) == 4:
+        pending(sys.argv[3])
     elif command == "record":
         record()
     else:

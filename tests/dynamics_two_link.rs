@@ -215,3 +215,59 @@ fn chain_parameters_are_the_articles() {
     assert_eq!(chain.damping(), Vector2::zeros());
     assert_eq!(chain.coulomb_friction(), Vector2::zeros());
 }
+
+/// The true arm of Eq. (1) with a separate relative error on each term, against the
+/// formula evaluated here from the nominal M0, C0 q̇, G0:
+/// q̈ = [(1 + α_M) M0]⁻¹ (u + d − (1 + α_C) C0 q̇ − (1 + α_G) G0), for every pattern of
+/// equal and distinct α (each takes its own path in `PerturbedPlant`) and the uniform one.
+#[test]
+fn per_term_model_error_by_the_formula() {
+    let arm = TwoLinkArm::new(physical_params()).unwrap();
+    let disturbance = SinusoidalDisturbance::paper();
+    let (t, u) = (0.3, Vector2::new(4.0, -2.5));
+    for (k, (q, v, _)) in states(20).into_iter().enumerate() {
+        let x = JointState::new(q, v);
+        let (m0, b0) = arm.mass_and_bias(&q, &v);
+        let g0 = arm.gravity(&q);
+        let d = slidemode::plants::Disturbance::torque(&disturbance, t, &x);
+        for (am, ac, ag) in [
+            (0.1, -0.2, 0.3),
+            (0.1, 0.1, -0.3),
+            (0.1, -0.2, -0.2),
+            (-0.3, 0.2, -0.3),
+            (-0.2, -0.2, -0.2),
+        ] {
+            let plant =
+                PerturbedPlant::new(arm, ModelUncertainty::new(am, ac, ag).unwrap(), disturbance);
+            let rhs = u + d - (b0 - g0) * (1.0 + ac) - g0 * (1.0 + ag);
+            let want = (m0 * (1.0 + am)).try_inverse().unwrap() * rhs;
+            let got = plant.acceleration(t, &x, &u).unwrap();
+            let given = plant
+                .acceleration_with_nominal(t, &x, &u, &m0, &b0)
+                .unwrap();
+            for (what, a) in [("acceleration", got), ("with nominal", given)] {
+                assert!(
+                    rel_err(&a, &want) <= 1e-10,
+                    "state {k}, α = ({am}, {ac}, {ag}), {what}: {a} vs {want}"
+                );
+            }
+        }
+    }
+}
+
+/// m11 of Eq. (29) by hand at the article's parameters (m1 = 0.5, m2 = 1.5, r1 = 1,
+/// r2 = 0.5, j1 = 5) and q2 = π/3: printed (m1 + m2) r2² + 2 m2 r1 r2 cos q2 + j1 = 6.25,
+/// textbook (m1 + m2) r1² + m2 r2² + 2 m2 r1 r2 cos q2 + j1 = 8.125 (paper-notes #4).
+#[test]
+fn m11_of_each_inertia_form_by_hand() {
+    let q = Vector2::new(0.4, std::f64::consts::FRAC_PI_3);
+    for (inertia, m11) in [(InertiaForm::Printed, 6.25), (InertiaForm::Textbook, 8.125)] {
+        let arm = TwoLinkArm::new(TwoLinkParams {
+            inertia,
+            ..TwoLinkParams::paper()
+        })
+        .unwrap();
+        let m = arm.mass_matrix(&q);
+        assert!((m[(0, 0)] - m11).abs() < 1e-12, "{inertia:?}: {m}");
+    }
+}

@@ -373,3 +373,59 @@ fn theorem1_with_tanh_boundary_scan() {
         "beyond five boundary layers it must hold"
     );
 }
+
+/// V_K of Eq. (23) by hand: a shared gain counts its one K̃1 once (K̃1·K̂̇1/ξ), a per-joint
+/// gain sums over the joints, and a law of no joints has V̇_K = 0 and an empty state.
+#[test]
+fn the_gain_lyapunov_rate_of_eq23_by_hand() {
+    use slidemode::verify::AdaptationGuarantee;
+    let law = |sharing| {
+        DeadZoneAdaptiveLaw::new(DeadZoneAdaptiveParams {
+            xi: 2.0,
+            sharing,
+            ..DeadZoneAdaptiveParams::paper()
+        })
+        .unwrap()
+    };
+    let (shared, per_joint) = (law(GainSharing::Shared), law(GainSharing::PerJoint));
+    let (error, rate) = (SVector::from([3.0, 5.0]), SVector::from([4.0, 7.0]));
+    // Shared: only entry 0 (every entry holds the same K̂1): 3·4/2.
+    assert_eq!(shared.gain_lyapunov_rate(&error, &rate), 6.0);
+    // Per joint: (3·4 + 5·7)/2.
+    assert_eq!(per_joint.gain_lyapunov_rate(&error, &rate), 23.5);
+    let sample = SVector::from([1.5, 9.0]);
+    assert_eq!(shared.admissible_state(&sample), SVector::from([1.5, 1.5]));
+    assert_eq!(per_joint.admissible_state(&sample), sample);
+    for law in [shared, per_joint] {
+        let none = SVector::<f64, 0>::zeros();
+        assert_eq!(law.gain_lyapunov_rate(&none, &none), 0.0);
+        assert_eq!(law.admissible_state(&none), none);
+    }
+}
+
+/// Theorem 1 at a case with one joint on the surface (s₂ = 0, where sgn s₂ = 0 and the
+/// worst-case F̃₂ = a₂K1|Y₂|sgn s₂ vanishes): V̇ is finite and the claim holds at K̂ ≥ K1.
+#[test]
+fn theorem1_case_with_a_joint_on_the_surface() {
+    use slidemode::verify::{AdaptiveCase, Report, check_adaptive_case};
+    let law = paper_law(Switching::Sign);
+    let a = adaptation(DeadZoneGate::Magnitude, GainSharing::Shared, SIGMA0);
+    let case = AdaptiveCase {
+        s: SVector::from([0.3, 0.0]),
+        gain_sample: SVector::from([5.0, 5.0]),
+        ideal_gain: 2.0,
+        alignment: SVector::from([1.0, 1.0]),
+        error: TrackingError {
+            e1: SVector::zeros(),
+            e2: SVector::zeros(),
+        },
+        state: JointState::new(SVector::zeros(), SVector::zeros()),
+    };
+    let mut report = Report::default();
+    check_adaptive_case(&law, &a, 0.0, &case, &mut report).unwrap_or_else(|c| panic!("{c}"));
+    let tally = report.tally(Property::AdaptiveLyapunovDecrease).unwrap();
+    assert!(
+        tally.min_slack.is_finite() && tally.min_slack > 0.0,
+        "{tally:?}"
+    );
+}

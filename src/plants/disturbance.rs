@@ -126,3 +126,26 @@ impl<T: Real, const N: usize> Disturbance<T, N> for SinusoidalDisturbance<T, N> 
         SVector::from_fn(|i, _| self.amplitude[i] * (self.omega[i] * t + self.phase[i]).sin())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// dᵢ = aᵢ sin(ωᵢ t + φᵢ) by hand, at frequencies and phases where ω t + φ differs from
+    /// ω + t + φ and from ω t · φ.
+    #[test]
+    fn the_sinusoid_by_hand() {
+        let d = SinusoidalDisturbance::new(
+            SVector::from([2.0, 3.0]),
+            SVector::from([4.0, 0.5]),
+            SVector::from([0.25, -1.0]),
+        )
+        .unwrap();
+        let x = JointState::new(SVector::zeros(), SVector::zeros());
+        let want = [2.0 * 2.25f64.sin(), 3.0 * (-0.75f64).sin()];
+        assert_eq!(d.torque(0.5, &x), SVector::from(want));
+        // The article's d = [18 cos πt, 10 sin πt] at t = 1/3: [9, 5√3].
+        let paper = SinusoidalDisturbance::<f64, 2>::paper().torque(1.0 / 3.0, &x);
+        assert!((paper - SVector::from([9.0, 5.0 * 3f64.sqrt()])).amax() < 1e-12);
+    }
+}

@@ -144,21 +144,9 @@ impl Default for AdaptiveCheckConfig {
 impl AdaptiveCheckConfig {
     /// Positive ranges with min ≤ max, η ≥ 0, a region band inside the |s| range.
     pub fn validate(&self) -> Result<(), ParamError> {
-        for (name, (lo, hi)) in [
-            ("ideal_gain", self.ideal_gain),
-            ("gain", self.gain),
-            ("sliding", self.sliding),
-        ] {
-            check::positive(name, lo)?;
-            check::positive(name, hi)?;
-            if lo > hi {
-                return Err(ParamError {
-                    name,
-                    value: lo,
-                    requirement: "a range with min <= max",
-                });
-            }
-        }
+        check::positive_range("ideal_gain", self.ideal_gain)?;
+        check::positive_range("gain", self.gain)?;
+        check::positive_range("sliding", self.sliding)?;
         check::non_negative("η", self.eta)?;
         check::non_negative("error", self.error)?;
         check::non_negative("state.q", self.state.0)?;

@@ -313,15 +313,7 @@ impl ClosedLoopCheckConfig {
         check::non_negative("q_spread", self.q_spread)?;
         check::non_negative("qd_max", self.qd_max)?;
         check::non_negative("disturbance", self.disturbance)?;
-        check::positive("omega", self.omega.0)?;
-        check::positive("omega", self.omega.1)?;
-        if self.omega.0 > self.omega.1 {
-            return Err(ParamError {
-                name: "omega",
-                value: self.omega.0,
-                requirement: "a range with min <= max",
-            });
-        }
+        check::positive_range("omega", self.omega)?;
         if !(self.uncertainty >= 0.0 && self.uncertainty < 1.0) {
             return Err(ParamError {
                 name: "uncertainty",

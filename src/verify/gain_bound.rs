@@ -324,6 +324,18 @@ impl Default for PlestanCheckConfig {
     }
 }
 
+impl PlestanCheckConfig {
+    /// Positive ranges with min ≤ max, a positive horizon and step, at least one case.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        check::positive_range("disturbance", self.disturbance)?;
+        check::positive_range("sliding", self.sliding)?;
+        check::positive("horizon", self.horizon)?;
+        check::positive("step", self.step)?;
+        check::at_least_one("cases", self.cases)?;
+        Ok(())
+    }
+}
+
 /// One case of [`check_plestan_gain`]: s(0), K(0), δ and F̃(t) = δ·a·sin(ωt + φ)
 /// (a constant δ·a when ω = 0).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -358,9 +370,7 @@ pub fn check_plestan_gain<A>(
 where
     A: AdaptationLaw<f64, 1, State = SVector<f64, 1>> + ?Sized,
 {
-    check::positive("horizon", config.horizon)?;
-    check::positive("step", config.step)?;
-    check::at_least_one("cases", config.cases)?;
+    config.validate()?;
     let p = *claim.params();
     let strategy = (
         strategies::magnitude(config.sliding.0, config.sliding.1),

@@ -231,15 +231,7 @@ impl ConvergenceCheckConfig {
     pub fn validate(&self) -> Result<(), ParamError> {
         check::non_negative("offset", self.offset)?;
         check::non_negative("amplitude", self.amplitude)?;
-        check::positive("omega", self.omega.0)?;
-        check::positive("omega", self.omega.1)?;
-        if self.omega.0 > self.omega.1 {
-            return Err(ParamError {
-                name: "omega",
-                value: self.omega.0,
-                requirement: "a range with min <= max",
-            });
-        }
+        check::positive_range("omega", self.omega)?;
         check::non_negative("velocity", self.velocity)?;
         check::non_negative("nominal_acceleration", self.nominal_acceleration)?;
         check::positive("horizon", self.horizon)?;

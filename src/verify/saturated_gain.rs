@@ -94,6 +94,14 @@ where
     let (k_min, k_max) = interval;
     check::non_negative("K_min", k_min)?;
     check::non_negative("K_max", k_max)?;
+    if k_min > k_max {
+        return Err(ParamError {
+            name: "K_min",
+            value: k_min,
+            requirement: "an interval with K_min <= K_max",
+        }
+        .into());
+    }
     let (s_lo, s_hi) = config.saturation;
     let (d_lo, d_hi) = config.disturbance;
     let strategy =

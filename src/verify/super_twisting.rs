@@ -82,21 +82,9 @@ impl Default for SuperTwistingCheckConfig {
 impl SuperTwistingCheckConfig {
     /// Positive ranges (min ≤ max), radius below 1, cases and steps ≥ 1.
     pub fn validate(&self) -> Result<(), ParamError> {
-        for (name, (lo, hi)) in [
-            ("lipschitz", self.lipschitz),
-            ("sliding", self.sliding),
-            ("radius", self.radius),
-        ] {
-            check::positive(name, lo)?;
-            check::positive(name, hi)?;
-            if lo > hi {
-                return Err(ParamError {
-                    name,
-                    value: lo,
-                    requirement: "a range with min <= max",
-                });
-            }
-        }
+        check::positive_range("lipschitz", self.lipschitz)?;
+        check::positive_range("sliding", self.sliding)?;
+        check::positive_range("radius", self.radius)?;
         check::unit_open("radius", self.radius.1)?;
         check::non_negative("integral", self.integral)?;
         check::at_least_one("cases", self.cases)?;
@@ -365,6 +353,20 @@ impl Default for AdaptiveSuperTwistingCheckConfig {
     }
 }
 
+impl AdaptiveSuperTwistingCheckConfig {
+    /// Positive ranges with min ≤ max, |F̃(0)| bound ≥ 0, a positive horizon and step, at
+    /// least one case.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        check::positive_range("lipschitz", self.lipschitz)?;
+        check::positive_range("sliding", self.sliding)?;
+        check::non_negative("disturbance", self.disturbance)?;
+        check::positive("horizon", self.horizon)?;
+        check::positive("step", self.step)?;
+        check::at_least_one("cases", self.cases)?;
+        Ok(())
+    }
+}
+
 /// One case of [`check_adaptive_super_twisting`]: F̃(t) = F̃(0) + (aL/ω)(sin(ωt + φ) −
 /// sin φ) (a ramp F̃(0) + aLt when ω = 0), so |dF̃/dt| ≤ L.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -517,10 +519,7 @@ pub fn check_adaptive_super_twisting<L>(
 where
     L: ReachingLaw<f64, 1, State = (SVector<f64, 1>, SVector<f64, 1>)> + ?Sized,
 {
-    check::positive("horizon", config.horizon)?;
-    check::positive("step", config.step)?;
-    check::non_negative("disturbance", config.disturbance)?;
-    check::at_least_one("cases", config.cases)?;
+    config.validate()?;
     let d = config.disturbance;
     let strategy = (
         strategies::magnitude(config.sliding.0, config.sliding.1),
