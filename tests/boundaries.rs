@@ -192,3 +192,60 @@ fn a_diverging_adaptive_gain_stops_the_run_with_its_state_in_the_message() {
     );
     assert_eq!(err.into_trajectory().len(), recorded);
 }
+
+/// Every index of Eq. (32)–(33) by hand on a record with unequal steps (0.5, 0.75, 0.75),
+/// an error that changes sign and a varying u (e = q, q_d = 0): the trapezoidal integrals
+/// of u², e², |e|, t|e|, the chattering Σ|Δu| / t_end, and the settling time.
+#[test]
+fn every_index_by_hand_on_unequal_steps() {
+    let record = |points: &[(f64, f64, f64)]| {
+        let mut traj = Trajectory::with_capacity(points.len(), 0);
+        for &(t, q, u) in points {
+            let v = |x| Vector1::new(x);
+            let zero = v(0.0);
+            traj.push(
+                Sample {
+                    t,
+                    q: v(q),
+                    qd: zero,
+                    q_d: zero,
+                    qd_d: zero,
+                    u: v(u),
+                },
+                |_| {},
+            );
+        }
+        traj
+    };
+    let traj = record(&[
+        (0.0, 0.4, 2.0),
+        (0.5, -0.2, -1.0),
+        (1.25, 0.1, 3.0),
+        (2.0, 0.0, 1.0),
+    ]);
+    let m = metrics::compute(&traj, &MetricsConfig::new(10.0, 0.15).unwrap());
+    // EC: (4 + 1)/2·0.5 + (1 + 9)/2·0.75 + (9 + 1)/2·0.75.
+    let close = |a: f64, b: f64| (a - b).abs() < 1e-12;
+    assert!(close(m.ec[0], 8.75), "EC {}", m.ec[0]);
+    // ISE: (0.16 + 0.04)/2·0.5 + (0.04 + 0.01)/2·0.75 + 0.01/2·0.75.
+    assert!(close(m.ise[0], 0.0725), "ISE {}", m.ise[0]);
+    // IAE: (0.4 + 0.2)/2·0.5 + (0.2 + 0.1)/2·0.75 + 0.1/2·0.75.
+    assert!(close(m.iae[0], 0.3), "IAE {}", m.iae[0]);
+    // ITAE: t|e| = 0, 0.1, 0.125, 0: 0.1/2·0.5 + 0.225/2·0.75 + 0.125/2·0.75.
+    assert!(close(m.itae[0], 0.15625), "ITAE {}", m.itae[0]);
+    // Chattering: (3 + 4 + 2) / 2.
+    assert!(
+        close(m.chattering[0], 4.5),
+        "chattering {}",
+        m.chattering[0]
+    );
+    // Inside |e| ≤ 0.15 from t = 1.25 on.
+    assert_eq!(m.settling_time(0), Some(1.25));
+    // One sample at t = 0: no interval, every index 0 (no division by t_end = 0).
+    let m = metrics::compute(
+        &record(&[(0.0, 0.1, 2.0)]),
+        &MetricsConfig::new(10.0, 0.15).unwrap(),
+    );
+    assert_eq!((m.ec[0], m.chattering[0]), (0.0, 0.0));
+    assert_eq!(m.settling_time(0), Some(0.0));
+}

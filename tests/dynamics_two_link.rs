@@ -271,3 +271,60 @@ fn m11_of_each_inertia_form_by_hand() {
         assert!((m[(0, 0)] - m11).abs() < 1e-12, "{inertia:?}: {m}");
     }
 }
+
+/// C(q, q̇) of Eq. (29) by hand at the article's parameters, q2 = π/6 (h = m2 r1 r2 sin q2
+/// = 0.375) and q̇ = (2, −3): printed [[−h q̇1, −2h q̇1], [0, h q̇2]], textbook
+/// [[−h q̇2, −h(q̇1 + q̇2)], [h q̇1, 0]] (paper-notes #5).
+#[test]
+fn coriolis_of_each_form_by_hand() {
+    let (q, qd) = (
+        Vector2::new(0.7, std::f64::consts::FRAC_PI_6),
+        Vector2::new(2.0, -3.0),
+    );
+    for (coriolis, want) in [
+        (CoriolisForm::Printed, [[-0.75, -1.5], [0.0, -1.125]]),
+        (CoriolisForm::Textbook, [[1.125, 0.375], [0.75, 0.0]]),
+    ] {
+        let arm = TwoLinkArm::new(TwoLinkParams {
+            coriolis,
+            ..TwoLinkParams::paper()
+        })
+        .unwrap();
+        let c = arm.coriolis_matrix(&q, &qd);
+        for (i, row) in want.iter().enumerate() {
+            for (j, w) in row.iter().enumerate() {
+                assert!(
+                    (c[(i, j)] - w).abs() < 1e-12,
+                    "{coriolis:?} C[{i}][{j}]: {c}"
+                );
+            }
+        }
+    }
+}
+
+/// The closed-form 2×2 solve names the pivot that fails: m11 not positive and finite is
+/// pivot 0 (even when the determinant would also fail), a non-positive determinant pivot 1.
+#[test]
+fn the_two_by_two_solve_names_its_failing_pivot() {
+    use nalgebra::Matrix2;
+    use slidemode::ModelError;
+    let arm = TwoLinkArm::new(physical_params()).unwrap();
+    let (b, tau) = (Vector2::zeros(), Vector2::new(1.0, 1.0));
+    for (m, pivot) in [
+        (Matrix2::new(-1.0, 0.0, 0.0, 1.0), 0),
+        (Matrix2::new(f64::INFINITY, 0.0, 0.0, 1.0), 0),
+        (Matrix2::new(f64::NAN, 0.0, 0.0, 1.0), 0),
+        (Matrix2::new(1.0, 2.0, 2.0, 1.0), 1),
+        (Matrix2::new(1.0, 0.0, 0.0, f64::INFINITY), 1),
+    ] {
+        assert_eq!(
+            arm.solve_dynamics(&m, &b, &tau),
+            Err(ModelError::SingularMassMatrix { pivot }),
+            "{m}"
+        );
+    }
+    assert_eq!(
+        arm.solve_dynamics(&Matrix2::new(2.0, 1.0, 1.0, 1.0), &b, &tau),
+        Ok(Vector2::new(0.0, 1.0))
+    );
+}

@@ -225,14 +225,13 @@ fn key(x: f64) -> f64 {
     if x.is_nan() { f64::INFINITY } else { x }
 }
 
-/// Relation of a and b: `Equal` when they tie under `tol` (0: exact).
+/// Relation of a and b: `Equal` when they tie under `tol`, |a − b| < tol·max(|a|, |b|)
+/// (0: exact). An infinite (or NaN, i.e. not settled) value ties only with another: the
+/// gap is then ∞, never below tol·∞ = ∞.
 fn relation(a: f64, b: f64, tol: f64) -> Ordering {
     let (a, b) = (key(a), key(b));
     if a == b {
         return Ordering::Equal;
-    }
-    if a.is_infinite() || b.is_infinite() {
-        return a.total_cmp(&b);
     }
     if (a - b).abs() < tol * a.abs().max(b.abs()) {
         Ordering::Equal
@@ -351,6 +350,28 @@ mod tests {
             "Proposed < [24]-tanh < [24] < [23]"
         );
         assert_eq!(s(TableMetric::St, 1), "Proposed < [23] < [24] < [24]-tanh");
+    }
+
+    #[test]
+    fn column_names_and_tables_as_printed() {
+        assert_eq!(
+            TableMetric::ALL.map(TableMetric::name),
+            ["EC", "ISE", "IAE", "ITAE", "ST"]
+        );
+        assert_eq!(TableMetric::ALL.map(TableMetric::table), [1, 2, 2, 2, 2]);
+    }
+
+    #[test]
+    fn a_tie_is_a_gap_below_the_tolerance() {
+        // |3 − 4| = 1 = 0.25 · 4: on the edge, not a tie; just inside, a tie.
+        assert_eq!(relation(3.0, 4.0, 0.25), Ordering::Less);
+        assert_eq!(relation(3.0, 4.0, 0.2500001), Ordering::Equal);
+        assert_eq!(relation(4.0, 3.0, 0.2500001), Ordering::Equal);
+        // Not settled (NaN) ranks after any value, even at a huge tolerance, and ties with
+        // another unsettled one.
+        assert_eq!(relation(f64::NAN, 1e300, 10.0), Ordering::Greater);
+        assert_eq!(relation(1.0, f64::NAN, f64::INFINITY), Ordering::Less);
+        assert_eq!(relation(f64::NAN, f64::NAN, 0.0), Ordering::Equal);
     }
 
     #[test]
