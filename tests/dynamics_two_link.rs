@@ -312,6 +312,8 @@ fn the_two_by_two_solve_names_its_failing_pivot() {
     let (b, tau) = (Vector2::zeros(), Vector2::new(1.0, 1.0));
     for (m, pivot) in [
         (Matrix2::new(-1.0, 0.0, 0.0, 1.0), 0),
+        (Matrix2::new(0.0, 0.0, 0.0, 1.0), 0),
+        (Matrix2::new(1.0, 1.0, 1.0, 1.0), 1),
         (Matrix2::new(f64::INFINITY, 0.0, 0.0, 1.0), 0),
         (Matrix2::new(f64::NAN, 0.0, 0.0, 1.0), 0),
         (Matrix2::new(1.0, 2.0, 2.0, 1.0), 1),
