@@ -75,3 +75,25 @@ fn proposed_gain_converges_near_the_articles_value() {
     );
     assert!(k(20.0) > 3.0 && k(20.0) < 6.0, "K̂1(20) = {}", k(20.0));
 }
+
+/// The rows' labels as the article prints them, and their file-name keys.
+#[test]
+fn row_labels_as_printed() {
+    assert_eq!(
+        PaperMethod::ALL.map(PaperMethod::label),
+        [
+            "Proposed method",
+            "The method in [23]",
+            "The method in [24]",
+            "The method in [24] using tanh-function"
+        ]
+    );
+    let keys = PaperMethod::ALL.map(PaperMethod::key);
+    for (i, k) in keys.iter().enumerate() {
+        assert!(
+            k.chars().all(|c| c.is_ascii_alphanumeric() || c == '_'),
+            "{k}"
+        );
+        assert!(!keys[..i].contains(k), "{k} twice");
+    }
+}

@@ -168,3 +168,34 @@ impl<T: Real, const N: usize> Sensor<T, N> for SensorNoise<T, N> {
     }
     fn state_rate(&self, _: T, _: &JointState<T, N>, _: &()) {}
 }
+
+#[cfg(test)]
+mod tests {
+    use super::SplitMix64;
+
+    /// The reference SplitMix64 stream from seed 0 (Vigna's `splitmix64.c`).
+    #[test]
+    fn splitmix64_matches_the_reference_stream() {
+        let mut g = SplitMix64(0);
+        assert_eq!(
+            [g.next_u64(), g.next_u64(), g.next_u64()],
+            [
+                0xe220_a839_7b1d_cdaf,
+                0x6e78_9e6a_a1b9_65f4,
+                0x06c4_5d18_8009_454f
+            ]
+        );
+    }
+
+    /// `unit` is the top 53 bits of the next output over 2⁵³: x / 2⁶⁴ to within 2⁻⁵³.
+    #[test]
+    fn unit_is_the_next_output_scaled_to_the_unit_interval() {
+        let mut g = SplitMix64(0);
+        let u = g.unit();
+        let x = 0xe220_a839_7b1d_cdaf_u64 as f64 / 2f64.powi(64);
+        assert!(
+            (0.0..1.0).contains(&u) && (u - x).abs() <= 2f64.powi(-53),
+            "{u} vs {x}"
+        );
+    }
+}
