@@ -13,7 +13,9 @@ A verdict comes from a cargo-mutants output under mutants.out/ (whose `commit` f
 the commit it ran on) or from a record under docs/mutants/ (the same verdicts, a few KB,
 committed so that shards run on different machines and days add up). A verdict counts only
 while it still describes the code: the mutant is still generated (same file, line, column
-and replacement) and its file is unchanged since the commit the verdict was measured on.
+and replacement) and its file is unchanged since the commit the verdict was measured on
+(apart from a trailing unit-test module: tests, there or under tests/, change no mutant;
+a verdict "missed" may be out of date after new tests, which `recheck` settles).
 Of several verdicts for one mutant the latest finished wins (a recheck after new tests
 replaces the first pass).
 """
@@ -72,6 +74,16 @@ def committed_records():
         yield os.path.basename(f)[:-4], header["commit"], float(header["finished"]), verdicts
 
 
+def program(source):
+    """A file's text without its trailing unit-test module (`#[cfg(test)]` then `mod`): a
+    test added there changes no mutant, as a test added under tests/ changes none."""
+    lines = source.splitlines()
+    for i, line in enumerate(lines[:-1]):
+        if line == "#[cfg(test)]" and lines[i + 1].startswith("mod "):
+            return "\n".join(lines[:i]).rstrip()
+    return source.rstrip()
+
+
 def final_verdicts():
     """{mutant: (verdict, source)} over every source still valid, and the stale count."""
     current = set(subprocess.run(["cargo", "mutants", "--list"], capture_output=True, text=True,
@@ -85,8 +97,11 @@ def final_verdicts():
             return True
         path = name.split(":", 1)[0]
         if (commit, path) not in unchanged:
-            same = subprocess.run(["git", "diff", "--quiet", commit, "--", path]).returncode == 0
-            unchanged[(commit, path)] = same
+            then = subprocess.run(["git", "show", f"{commit}:{path}"], capture_output=True,
+                                  text=True)
+            now = open(path).read() if os.path.isfile(path) else None
+            unchanged[(commit, path)] = (then.returncode == 0 and now is not None
+                                         and program(then.stdout) == program(now))
         return unchanged[(commit, path)]
 
     sources = sorted(list(committed_records()) + list(local_outputs()), key=lambda s: s[2])
