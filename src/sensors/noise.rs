@@ -171,7 +171,36 @@ impl<T: Real, const N: usize> Sensor<T, N> for SensorNoise<T, N> {
 
 #[cfg(test)]
 mod tests {
-    use super::SplitMix64;
+    use super::*;
+
+    /// n(t) = σ √(2/K) Σₘ sin(ωₘ t + φₘ) by hand, with every component set to ω = 2,
+    /// φ = 0.5 (position) and ω = 3, φ = −1 (velocity): K sin(ω t + φ) σ √(2/K).
+    #[test]
+    fn the_sum_of_sinusoids_by_hand() {
+        let mut n = SensorNoise::<f64, 2>::new(NoiseParams {
+            seed: 7,
+            position_std: 0.01,
+            velocity_std: 0.2,
+            band_low: 1.0,
+            band_high: 50.0,
+        })
+        .unwrap();
+        n.omega = (SMatrix::repeat(2.0), SMatrix::repeat(3.0));
+        n.phase = (SMatrix::repeat(0.5), SMatrix::repeat(-1.0));
+        let t = 0.7;
+        let k = NOISE_COMPONENTS as f64;
+        let x = n.sample(t);
+        let (q, qd) = (
+            0.01 * (2.0 / k).sqrt() * k * (2.0 * t + 0.5).sin(),
+            0.2 * (2.0 / k).sqrt() * k * (3.0 * t - 1.0).sin(),
+        );
+        for i in 0..2 {
+            assert!(
+                (x.q[i] - q).abs() < 1e-15 && (x.qd[i] - qd).abs() < 1e-14,
+                "{x:?}"
+            );
+        }
+    }
 
     /// The reference SplitMix64 stream from seed 0 (Vigna's `splitmix64.c`).
     #[test]
