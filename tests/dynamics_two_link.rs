@@ -330,3 +330,27 @@ fn the_two_by_two_solve_names_its_failing_pivot() {
         Ok(Vector2::new(0.0, 1.0))
     );
 }
+
+/// G(q) of Eq. (29) by hand with r1 = 2 (the article's r1 = 1 hides a missing factor r1)
+/// at q = (0, π/3): physical g1 = [(m1 + m2) r1 cos q1 + m2 r2 cos(q1 + q2)] g = 42.875,
+/// printed (cos q2 in the first term) 23.275; g2 = m2 r2 g cos(q1 + q2) = 3.675.
+#[test]
+fn gravity_of_each_form_by_hand() {
+    let q = Vector2::new(0.0, std::f64::consts::FRAC_PI_3);
+    for (gravity, g1) in [
+        (GravityForm::Physical, 42.875),
+        (GravityForm::Printed, 23.275),
+    ] {
+        let arm = TwoLinkArm::new(TwoLinkParams {
+            r1: 2.0,
+            gravity,
+            ..TwoLinkParams::paper()
+        })
+        .unwrap();
+        let g = arm.gravity(&q);
+        assert!(
+            (g[0] - g1).abs() < 1e-12 && (g[1] - 3.675).abs() < 1e-12,
+            "{gravity:?}: {g}"
+        );
+    }
+}
