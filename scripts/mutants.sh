@@ -77,8 +77,6 @@ run_group() {
         out="mutants.out/$1-$2-of-$3"
         shard=(--shard "$2/$3")
     fi
-    mkdir -p "$out"
-    stamp_commit "$out"
     local files targets pending=()
     mapfile -t files < <(file_args "$g")
     mapfile -t targets < <(target_args "$g")
@@ -86,6 +84,7 @@ run_group() {
         mapfile -t pending < <(records pending "$g" | as_re_args)
         [ ${#pending[@]} -gt 0 ] || { echo "$g: every mutant has a verdict"; return 0; }
     fi
+    fresh_output "$out"
     # shellcheck disable=SC2086
     cargo mutants "${shard[@]}" "${files[@]}" "${targets[@]}" "${pending[@]}" --output "$out" ${MUTANTS_ARGS:-} || true
 }
@@ -102,11 +101,18 @@ recheck_group() {
     [ "${2:-}" = scoped ] && mapfile -t tests < <(target_args "$g")
     mapfile -t names < <(records survivors "$g" | as_re_args)
     [ ${#names[@]} -gt 0 ] || { echo "$g: no survivors to recheck"; return 0; }
-    rm -rf "$out"
-    mkdir -p "$out"
-    stamp_commit "$out"
+    fresh_output "$out"
     # shellcheck disable=SC2086
     cargo mutants "${files[@]}" "${tests[@]}" "${names[@]}" --output "$out" ${MUTANTS_ARGS:-} || true
+}
+
+# An empty output directory OUT stamped with the commit. An earlier output there is first
+# recorded (docs/mutants/), so that its verdicts are neither lost nor read as this run's.
+fresh_output() {
+    if [ -f "$1/mutants.out/outcomes.json" ]; then records record; fi
+    rm -rf "$1"
+    mkdir -p "$1"
+    stamp_commit "$1"
 }
 
 # The commit an output ran on, and whether the tree had uncommitted changes (`record` keeps
