@@ -78,3 +78,30 @@ fn an_overclaimed_decay_rate_is_rejected() {
     assert!(c.measured.1 > c.bound);
     assert!(c.input("F̃(0)").is_some() && c.input("t").is_some());
 }
+
+/// For a constant disturbance Lemma 2's bound is attained: F̃(t) = F̃(0)e^{−Kt} exactly, so
+/// the smallest slack of both properties is the checker's rounding tolerance alone (a
+/// loosened bound or a mis-recorded slack shows as a large margin here).
+#[test]
+fn lemma2_is_tight_for_a_constant_disturbance() {
+    let observer = DisturbanceObserver::<f64, 2>::uniform(40.0).unwrap();
+    let config = ObserverCheckConfig {
+        amplitude: 0.0,
+        cases: 16,
+        ..ObserverCheckConfig::default()
+    };
+    let report = check_observer(&observer, &config).unwrap_or_else(|e| panic!("{e}"));
+    println!("{report}");
+    for p in [
+        Property::ObserverErrorBound,
+        Property::ObserverExponentialDecay,
+    ] {
+        let t = report.tally(p).expect("evaluated");
+        assert!(t.evaluations > 0, "{p} never evaluated");
+        assert!(
+            (0.0..1e-5).contains(&t.min_slack),
+            "{p}: smallest slack {} (the bound is attained)",
+            t.min_slack
+        );
+    }
+}
