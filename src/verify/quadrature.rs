@@ -129,3 +129,46 @@ pub fn integrate<T: Real, F: Fn(T) -> T>(f: F, a: T, b: T, rel_tol: T) -> Quadra
         &mut budget,
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::integrate;
+
+    /// Five Gauss–Legendre points integrate a polynomial of degree ≤ 9 exactly: one panel
+    /// suffices, off the origin and with a < 0.
+    #[test]
+    fn polynomials_up_to_degree_nine_are_exact() {
+        // ∫₁³ x⁴ dx = (3⁵ − 1)/5; ∫₋₁² x⁹ dx = (2¹⁰ − 1)/10.
+        for (power, a, b, want) in [(4, 1.0, 3.0, 48.4), (9, -1.0, 2.0, 102.3)] {
+            let q = integrate(|x: f64| x.powi(power), a, b, 1e-12);
+            assert!(
+                (q.value - want).abs() < 1e-12 * want,
+                "{} vs {want}",
+                q.value
+            );
+            assert!(q.error.abs() < 1e-11 * want, "error estimate {}", q.error);
+        }
+    }
+
+    /// Smooth and endpoint-singular integrands to their tolerance: ∫_{1/2}^2 dx/x = ln 4,
+    /// ∫₋₁² eˣ dx = e² − e⁻¹, ∫₀¹ dx/√x = 2 (never evaluated at 0).
+    #[test]
+    fn integrals_with_known_values_meet_their_tolerance() {
+        let q = integrate(|x: f64| 1.0 / x, 0.5, 2.0, 1e-12);
+        assert!((q.value - 4f64.ln()).abs() < 1e-11, "{}", q.value);
+        let q = integrate(f64::exp, -1.0, 2.0, 1e-12);
+        let want = 2f64.exp() - (-1f64).exp();
+        assert!((q.value - want).abs() < 1e-11 * want, "{}", q.value);
+        let q = integrate(|x: f64| 1.0 / x.sqrt(), 0.0, 1.0, 1e-10);
+        assert!((q.value - 2.0).abs() < 1e-6, "{} ± {}", q.value, q.error);
+    }
+
+    /// An empty or reversed interval integrates to 0.
+    #[test]
+    fn an_empty_interval_is_zero() {
+        for (a, b) in [(1.0, 1.0), (2.0, 1.0)] {
+            let q = integrate(|x: f64| x, a, b, 1e-9);
+            assert_eq!((q.value, q.error), (0.0, 0.0));
+        }
+    }
+}
