@@ -98,6 +98,27 @@ fn the_papers_run_meets_the_claim() {
             .zip(v.band.iter())
             .all(|(e, eps)| *e <= eps / sc.c + 1e-6)
     );
+    // δ and K are taken over the window t ≥ from only (the observer's start-up excluded).
+    let first = traj.samples.iter().position(|x| x.t >= claim.from).unwrap();
+    let at = |name, k| traj.signal_at(name, k).copied().unwrap();
+    for i in 0..2 {
+        let delta = (first..traj.len())
+            .map(|k| (at("F", k)[i] - at("F_hat", k)[i]).abs())
+            .fold(0.0, f64::max);
+        let gain = (first..traj.len())
+            .map(|k| at("K", k)[i])
+            .fold(f64::INFINITY, f64::min);
+        assert_eq!(
+            (v.disturbance_bound[i], v.gain[i]),
+            (delta, gain),
+            "joint {i}"
+        );
+        // The start-up's observer error is larger than the window's.
+        assert!(
+            (at("F", 0)[i] - at("F_hat", 0)[i]).abs() > delta,
+            "joint {i}"
+        );
+    }
 }
 
 /// The right loop, a guarantee claiming three times the law's speed: its deadlines are

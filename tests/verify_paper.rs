@@ -429,3 +429,44 @@ fn theorem1_case_with_a_joint_on_the_surface() {
         "{tally:?}"
     );
 }
+
+/// Theorem 1's V̇ at one case by hand, for the constant-rate law rᵢ = −K̂ sgn sᵢ
+/// (Yᵢ = sgn sᵢ) with Eq. (17)'s shared gain (σ0 = 0, ξ = 2.5): s = (0.5, −0.25), K̂ = 3,
+/// K1 = 2, alignment (1, −1), so F̃ = (2, 2), r = (−3, 3), sᵀ(r + F̃) = −1.75, K̂̇ = ξ·0.75
+/// and V̇_K = K̃·K̂̇/ξ = 0.75: V̇ = −1. The tolerance is 1e-10·(Σ|sᵢ|(|rᵢ| + |F̃ᵢ|) + |V̇_K|)
+/// = 4.5e-10. The claim V̇ ≤ −η‖s‖₁ (‖s‖₁ = 0.75) holds at η = 0 and 1, fails at η = 2.
+#[test]
+fn theorem1_case_by_hand() {
+    use slidemode::laws::ConstantRateReachingLaw;
+    use slidemode::verify::{AdaptiveCase, Report, check_adaptive_case};
+    let law = ConstantRateReachingLaw::new(Switching::Sign).unwrap();
+    let a = adaptation(DeadZoneGate::Magnitude, GainSharing::Shared, 0.0);
+    let case = AdaptiveCase {
+        s: SVector::from([0.5, -0.25]),
+        gain_sample: SVector::from([3.0, 3.0]),
+        ideal_gain: 2.0,
+        alignment: SVector::from([1.0, -1.0]),
+        error: TrackingError {
+            e1: SVector::zeros(),
+            e2: SVector::zeros(),
+        },
+        state: JointState::new(SVector::zeros(), SVector::zeros()),
+    };
+    let tol = 4.5e-10;
+    for (eta, slack) in [(0.0, 1.0 + tol), (1.0, 0.25 + tol)] {
+        let mut report = Report::default();
+        check_adaptive_case(&law, &a, eta, &case, &mut report).unwrap_or_else(|c| panic!("{c}"));
+        let t = report.tally(Property::AdaptiveLyapunovDecrease).unwrap();
+        assert!(
+            (t.min_slack - slack).abs() < 1e-14,
+            "η = {eta}: slack {}",
+            t.min_slack
+        );
+    }
+    let c = check_adaptive_case(&law, &a, 2.0, &case, &mut Report::default()).unwrap_err();
+    assert_eq!(c.property, Property::AdaptiveLyapunovDecrease);
+    assert!(
+        (c.measured.1 + 1.0).abs() < 1e-14 && (c.bound + 1.5).abs() < 1e-14,
+        "{c}"
+    );
+}
