@@ -212,3 +212,132 @@ fn assumption1_along_the_papers_run() {
     assert!(s_star > 0.0, "Eq. (19) cannot hold at s = 0 unless F̃ = 0");
     assert_eq!(violated, 0, "Eq. (19) failed at recorded instants");
 }
+
+/// A recorded run written by hand, one joint, samples every 0.25 s (binary-exact times):
+/// s, e1 = q (q_d = 0), K̂ = 2.5, F = 1 and F̂ = 0 before t = 0.5, 0.5 from then on.
+fn hand_run(s: [f64; 9], e1: [f64; 9]) -> slidemode::sim::Trajectory<f64, 1> {
+    use nalgebra::Vector1;
+    let mut traj = slidemode::sim::Trajectory::with_capacity(9, 4);
+    for k in 0..9 {
+        let t = 0.25 * k as f64;
+        let v = |x| Vector1::new(x);
+        traj.push(
+            slidemode::sim::Sample {
+                t,
+                q: v(e1[k]),
+                qd: v(0.0),
+                q_d: v(0.0),
+                qd_d: v(0.0),
+                u: v(0.0),
+            },
+            |sink| {
+                sink.signal("s", &v(s[k]));
+                sink.signal("F_hat", &v(if t < 0.5 { 0.0 } else { 0.5 }));
+                sink.signal("F", &v(1.0));
+                sink.signal("K", &v(2.5));
+            },
+        );
+    }
+    traj
+}
+
+const HAND_S: [f64; 9] = [2.0, 1.5, 1.0625, 0.6, 0.2, 0.05, 0.04, 0.03, 0.02];
+const HAND_E: [f64; 9] = [0.5, 0.4, 0.3, 0.2, 0.15, 0.1, 0.07, 0.05, 0.04];
+
+/// check_trajectory on a run written by hand, for the constant-rate law with sgn (band 0,
+/// t ≤ (|s0| − ε)/(K − δ)): the window starts at from = 0.5 (δ = 0.5 there, 1 before);
+/// ε = min_band = 0.0625; deadline 0.5 + (1.0625 − 0.0625)/(2.5 − 0.5) = 1; |s| enters ε
+/// at 1.25, the sample before it is at the deadline exactly; then the tracking bound
+/// e^{−c(t−t_in)}|e1(t_in)| + (ε/c)(1 − e^{−c(t−t_in)}) + 1e-6 with c = 2.
+#[test]
+fn a_hand_written_run_and_each_way_it_can_fail() {
+    use slidemode::laws::{ConstantRateReachingLaw, Switching};
+    use slidemode::verify::{Report, check_trajectory};
+    let law = ConstantRateReachingLaw::new(Switching::Sign).unwrap();
+    let slopes = SVector::from([2.0]);
+    let claim = ClosedLoopClaim {
+        from: 0.5,
+        margin: 0.5,
+        min_band: 0.0625,
+    };
+    let check = |s, e, claim: &ClosedLoopClaim| {
+        let mut report = Report::default();
+        let r = check_trajectory(&hand_run(s, e), &law, &slopes, claim, &mut report);
+        (r, report)
+    };
+    let (v, report) = check(HAND_S, HAND_E, &claim);
+    let v = v.unwrap_or_else(|c| panic!("{c}"));
+    assert_eq!(
+        (v.disturbance_bound[0], v.gain[0], v.band[0], v.deadline[0]),
+        (0.5, 2.5, 0.0625, 1.0)
+    );
+    assert_eq!((v.entered[0], v.final_error[0]), (1.25, 0.04));
+    let reaching = report.tally(Property::ClosedLoopReaching).unwrap();
+    assert_eq!((reaching.evaluations, reaching.min_slack), (1, 0.0));
+    let tracking_slack = [(1.5, 0.07), (1.75, 0.05), (2.0, 0.04)]
+        .map(|(t, e)| {
+            let decay = (-2.0 * (t - 1.25f64)).exp();
+            decay * 0.1 + 0.0625 / 2.0 * (1.0 - decay) + 1e-6 - e
+        })
+        .into_iter()
+        .fold(f64::INFINITY, f64::min);
+    let tracking = report.tally(Property::ClosedLoopTracking).unwrap();
+    assert_eq!(tracking.evaluations, 3);
+    assert!((tracking.min_slack - tracking_slack).abs() < 1e-15);
+
+    let with = |k: usize, x: f64, of: [f64; 9]| {
+        let mut a = of;
+        a[k] = x;
+        a
+    };
+    let fails = |s, e, claim: &ClosedLoopClaim| check(s, e, claim).0.unwrap_err();
+    // Entered one sample late: the sample before the entry (1.25) is past the deadline.
+    let c = fails(with(5, 0.07, HAND_S), HAND_E, &claim);
+    assert_eq!(c.property, Property::ClosedLoopReaching);
+    assert_eq!((c.measured.1, c.bound), (1.5, 1.0));
+    // Left the band after entering.
+    let c = fails(with(7, 0.07, HAND_S), HAND_E, &claim);
+    assert_eq!(
+        (c.property, c.measured.1, c.bound),
+        (Property::ClosedLoopReaching, 0.07, 0.0625)
+    );
+    // On the band's edge (and within its 1e-9 relative tolerance) is inside.
+    for edge in [0.0625, 0.0625 * (1.0 + 5e-10)] {
+        check(with(7, edge, HAND_S), HAND_E, &claim)
+            .0
+            .unwrap_or_else(|c| panic!("{c}"));
+    }
+    // Tracking: |e1(1.75)| = 0.06 above its bound 0.05654….
+    let c = fails(HAND_S, with(7, 0.06, HAND_E), &claim);
+    assert_eq!(
+        (c.property, c.measured.1),
+        (Property::ClosedLoopTracking, 0.06)
+    );
+    // Never entered.
+    let c = fails(
+        [2.0, 1.5, 1.0, 0.8, 0.6, 0.4, 0.3, 0.2, 0.1],
+        HAND_E,
+        &claim,
+    );
+    assert_eq!(
+        (c.property, c.measured.1),
+        (Property::ClosedLoopReaching, f64::INFINITY)
+    );
+    // A run that starts inside the band has no deadline to test.
+    let (_, report) = check(with(2, 0.05, HAND_S), HAND_E, &claim);
+    assert!(
+        report
+            .tally(Property::ClosedLoopReaching)
+            .is_none_or(|t| t.evaluations == 0)
+    );
+    // From t = 0 the window holds the observer's start-up too: δ = 1.
+    let early = ClosedLoopClaim { from: 0.0, ..claim };
+    let (v, _) = check(HAND_S, HAND_E, &early);
+    assert_eq!(
+        v.unwrap_or_else(|c| panic!("{c}")).disturbance_bound[0],
+        1.0
+    );
+    // A window of one sample (from = the last time) is refused.
+    let late = ClosedLoopClaim { from: 2.0, ..claim };
+    assert_eq!(fails(HAND_S, HAND_E, &late).property, Property::Harness);
+}
