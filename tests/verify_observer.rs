@@ -105,3 +105,64 @@ fn lemma2_is_tight_for_a_constant_disturbance() {
         );
     }
 }
+
+/// The cases check_observer draws span the configured ranges, both signs: F0 ∈ ±offset,
+/// A ∈ ±amplitude (zero in about one case in three), ω in its range, φ ∈ [0, 2π),
+/// q(0) ∈ ±1, q̇(0) ∈ ±velocity, B ∈ ±nominal_acceleration, ν ∈ [0.1, 5].
+#[test]
+fn the_observer_cases_span_their_ranges() {
+    use proptest::strategy::{Strategy, ValueTree};
+    use proptest::test_runner::TestRunner;
+    let config = ObserverCheckConfig::default();
+    let strategy = slidemode::verify::observer_case::<2>(&config);
+    let mut runner = TestRunner::deterministic();
+    let cases: Vec<_> = (0..300)
+        .map(|_| strategy.new_tree(&mut runner).unwrap().current())
+        .collect();
+    let spans = |what: &str, values: Vec<f64>, lo: f64, hi: f64| {
+        let (min, max) = values
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                (a.min(x), b.max(x))
+            });
+        assert!(
+            min >= lo && max <= hi,
+            "{what}: [{min}, {max}] outside [{lo}, {hi}]"
+        );
+        let w = hi - lo;
+        assert!(
+            min < lo + 0.1 * w && max > hi - 0.1 * w,
+            "{what}: [{min}, {max}] only"
+        );
+    };
+    let all = |f: fn(&slidemode::verify::ObserverCase<2>) -> SVector<f64, 2>| {
+        cases
+            .iter()
+            .flat_map(|c| f(c).iter().copied().collect::<Vec<_>>())
+            .collect::<Vec<_>>()
+    };
+    spans("F0", all(|c| c.offset), -config.offset, config.offset);
+    spans(
+        "A",
+        all(|c| c.amplitude),
+        -config.amplitude,
+        config.amplitude,
+    );
+    spans("ω", all(|c| c.omega), config.omega.0, config.omega.1);
+    spans("φ", all(|c| c.phase), 0.0, std::f64::consts::TAU);
+    spans("q(0)", all(|c| c.initial.q), -1.0, 1.0);
+    spans(
+        "q̇(0)",
+        all(|c| c.initial.qd),
+        -config.velocity,
+        config.velocity,
+    );
+    let b = config.nominal_acceleration;
+    spans("B", all(|c| c.nominal_amplitude), -b, b);
+    spans("ν", all(|c| c.nominal_omega), 0.1, 5.0);
+    let constant = cases
+        .iter()
+        .filter(|c| c.amplitude == SVector::<f64, 2>::zeros())
+        .count();
+    assert!((60..140).contains(&constant), "{constant} of 300 constant");
+}
