@@ -166,3 +166,58 @@ fn the_observer_cases_span_their_ranges() {
         .count();
     assert!((60..140).contains(&constant), "{constant} of 300 constant");
 }
+
+/// The observer of Eq. (11) claiming the rate `k`.
+struct ClaimsRate(DisturbanceObserver<f64, 2>, f64);
+
+impl Observer<f64, 2> for ClaimsRate {
+    type State = SVector<f64, 2>;
+    fn initial_state(&self, ctx: &Context<f64, 2>) -> SVector<f64, 2> {
+        self.0.initial_state(ctx)
+    }
+    fn estimate(&self, z: &SVector<f64, 2>, ctx: &Context<f64, 2>) -> SVector<f64, 2> {
+        self.0.estimate(z, ctx)
+    }
+    fn state_rate(
+        &self,
+        z: &SVector<f64, 2>,
+        ctx: &Context<f64, 2>,
+        applied: &AppliedControl<f64, 2>,
+    ) -> SVector<f64, 2> {
+        self.0.state_rate(z, ctx, applied)
+    }
+}
+
+impl ObserverGuarantee<f64, 2> for ClaimsRate {
+    fn error_decay_rate(&self) -> SVector<f64, 2> {
+        SVector::repeat(self.1)
+    }
+}
+
+/// The simulated horizon is `horizon`/min k at the step 0.01/max(k, ω, ν, 1/horizon): with
+/// k = 40, ω = 1 and ν ≤ 5, 0.125 s at h = 2.5e-4, so each case evaluates Lemma 2 at every
+/// step for both joints. A claimed k = 1e-12 (a horizon of 5·10¹² s) is refused before
+/// simulating, a `Harness` counterexample.
+#[test]
+fn the_simulated_horizon_follows_the_claimed_rate() {
+    let config = ObserverCheckConfig {
+        cases: 1,
+        omega: (1.0, 1.0),
+        ..ObserverCheckConfig::default()
+    };
+    let observer = DisturbanceObserver::<f64, 2>::uniform(40.0).unwrap();
+    let report = check_observer(&observer, &config).unwrap_or_else(|e| panic!("{e}"));
+    let (t_end, h) = (config.horizon / 40.0, 0.01 / 40.0);
+    let (mut t, mut steps) = (0.0, 0u64);
+    while t < t_end {
+        t += h;
+        steps += 1;
+    }
+    let evaluations = report.tally(Property::ObserverErrorBound).unwrap().evaluations;
+    assert_eq!(evaluations, 2 * steps);
+    let slow = ClaimsRate(observer, 1e-12);
+    let err = check_observer(&slow, &config).unwrap_err();
+    let c = err.counterexample().expect("a counterexample");
+    assert_eq!(c.property, Property::Harness);
+    assert!(c.measured.1 > slidemode::verify::MAX_OBSERVER_STEPS, "{c}");
+}

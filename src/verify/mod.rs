@@ -85,8 +85,8 @@ pub use model::{
     ModelCheckConfig, check_mass_matrix, check_skew_symmetry, mass_matrix_at, skew_symmetry_at,
 };
 pub use observer::{
-    ObserverCase, ObserverCheckConfig, ObserverGuarantee, check_observer, check_observer_case,
-    observer_case,
+    MAX_OBSERVER_STEPS, ObserverCase, ObserverCheckConfig, ObserverGuarantee, check_observer,
+    check_observer_case, observer_case,
 };
 pub use observer_convergence::{
     ConvergenceCheckConfig, ConvergenceClaim, ConvergenceGuarantee, FTDO_SETTLING, LEVANT_SETTLING,

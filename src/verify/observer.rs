@@ -166,12 +166,16 @@ pub fn observer_case<const N: usize>(
         )
 }
 
+/// The most RK4 steps [`check_observer_case`] takes on one case (10⁷: seconds).
+pub const MAX_OBSERVER_STEPS: f64 = 1e7;
+
 /// Simulates the observer on one case and checks Lemma 2's bound at every RK4 step (and
 /// the exact decay when F is constant).
 ///
 /// The plant is ẋ1 = x2, ẋ2 = a(t) + F(t); the observer's ż = `state_rate(z, x, a(t))`.
 /// Step h = 0.01/max(kᵢ, ωᵢ, νᵢ, 1/horizon), horizon = `horizon`/min kᵢ (seconds if all
-/// kᵢ = 0). Tolerance per joint: 1e-8·(1 + |zᵢ| + |F̂ᵢ| + |Fᵢ| + |F̃ᵢ(0)|) (RK4's error
+/// kᵢ = 0); a case that would take more than [`MAX_OBSERVER_STEPS`] steps is a `Harness`
+/// counterexample. Tolerance per joint: 1e-8·(1 + |zᵢ| + |F̂ᵢ| + |Fᵢ| + |F̃ᵢ(0)|) (RK4's error
 /// at this step is orders of magnitude below it).
 pub fn check_observer_case<O, const N: usize>(
     observer: &O,
@@ -199,6 +203,19 @@ where
         .chain(case.nominal_omega.iter())
         .fold(1.0 / t_end, |m, &x| m.max(x));
     let h = 0.01 / fastest;
+    // A claimed rate near 0 (k = 1e-12: a horizon of 5·10¹² s) would run for ever.
+    let steps = t_end / h;
+    if !(steps <= MAX_OBSERVER_STEPS) {
+        return Err(Counterexample::new(
+            Property::Harness,
+            ("RK4 steps", steps),
+            Relation::AtMost,
+            MAX_OBSERVER_STEPS,
+            "the step budget",
+        )
+        .with("k", k)
+        .note("the claimed decay rates make the simulated horizon too long"));
+    }
     let rate_bound = case.rate_bound();
     let constant = case.amplitude.iter().all(|&a| a == 0.0);
 
