@@ -31,6 +31,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# A proptest test that fails under one mutant saves its case in tests/*.proptest-regressions,
+# and every later mutant's run would replay it: verdicts from tests the suite does not have.
+export PROPTEST_DISABLE_FAILURE_PERSISTENCE=1
+
 # group | files (-f globs) | test targets
 groups() {
     cat <<'EOF'
