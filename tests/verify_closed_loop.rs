@@ -302,7 +302,7 @@ fn a_hand_written_run_and_each_way_it_can_fail() {
         (Property::ClosedLoopReaching, 0.07, 0.0625)
     );
     // On the band's edge (and within its 1e-9 relative tolerance) is inside.
-    for edge in [0.0625, 0.0625 * (1.0 + 5e-10)] {
+    for edge in [0.0625, 0.0625 * (1.0 + 5e-10), 0.0625 * (1.0 + 1e-9)] {
         check(with(7, edge, HAND_S), HAND_E, &claim)
             .0
             .unwrap_or_else(|c| panic!("{c}"));

@@ -213,7 +213,10 @@ fn the_simulated_horizon_follows_the_claimed_rate() {
         t += h;
         steps += 1;
     }
-    let evaluations = report.tally(Property::ObserverErrorBound).unwrap().evaluations;
+    let evaluations = report
+        .tally(Property::ObserverErrorBound)
+        .unwrap()
+        .evaluations;
     assert_eq!(evaluations, 2 * steps);
     let slow = ClaimsRate(observer, 1e-12);
     let err = check_observer(&slow, &config).unwrap_err();

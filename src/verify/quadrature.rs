@@ -161,6 +161,32 @@ mod tests {
         assert!((q.value - want).abs() < 1e-11 * want, "{}", q.value);
         let q = integrate(|x: f64| 1.0 / x.sqrt(), 0.0, 1.0, 1e-10);
         assert!((q.value - 2.0).abs() < 1e-6, "{} ± {}", q.value, q.error);
+        // The error estimate (the panels' summed disagreement) is the size of the error
+        // made: measured 7.0e-11 for an error of 1.04e-10.
+        let made = (q.value - 2.0).abs();
+        assert!(
+            q.error > 0.1 * made && q.error < 10.0 * made,
+            "{} for {made}",
+            q.error
+        );
+    }
+
+    /// A zero integral stops at the tolerance's floor ε·(b − a): ∫₋₂² sin x dx = 0 in one
+    /// bisection (15 evaluations), not after the whole panel budget.
+    #[test]
+    fn a_zero_integral_stops_at_the_floor() {
+        let calls = core::cell::Cell::new(0);
+        let q = integrate(
+            |x: f64| {
+                calls.set(calls.get() + 1);
+                x.sin()
+            },
+            -2.0,
+            2.0,
+            1e-10,
+        );
+        assert!(q.value.abs() < 1e-15, "{}", q.value);
+        assert_eq!(calls.get(), 15);
     }
 
     /// An empty or reversed interval integrates to 0.
