@@ -467,3 +467,25 @@ fn an_invalid_configuration_is_a_typed_error() {
         "{err}"
     );
 }
+
+/// The pointwise disturbance F̃ᵢ = aᵢ·δ·sgn(sᵢ) by hand, with a joint on the surface
+/// (sgn 0 = 0: no push there).
+#[test]
+fn the_pointwise_disturbance_by_hand() {
+    use slidemode::state::{JointState, TrackingError};
+    use slidemode::verify::ReachingCase;
+    let case = ReachingCase {
+        s: SVector::from([0.5, 0.0, -2.0]),
+        gain: 3.0,
+        disturbance_bound: 2.0,
+        alignment: SVector::from([1.0, 1.0, 0.5]),
+        error: TrackingError {
+            e1: SVector::zeros(),
+            e2: SVector::zeros(),
+        },
+        state: JointState::new(SVector::zeros(), SVector::zeros()),
+        target_fraction: 0.5,
+        signal: DisturbanceSignal::Adversarial,
+    };
+    assert_eq!(case.disturbance(), SVector::from([2.0, 0.0, -1.0]));
+}
