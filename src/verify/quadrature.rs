@@ -98,8 +98,8 @@ fn adapt<T: Real>(f: &impl Fn(T) -> T, p: Panel<T>, budget: &mut u32) -> Quadrat
 }
 
 /// ∫_a^b f(x) dx by adaptive 5-point Gauss–Legendre: a panel is halved until its two
-/// halves agree with it to the panel's share of `rel_tol · |∫|` (depth ≤ 60, at most
-/// 4000 panels per call).
+/// halves agree with it to the panel's share of `rel_tol · |∫|` (depth ≤ 60; a budget of
+/// 4000 panels per call, after which each pending half is evaluated once and accepted).
 ///
 /// The rule never evaluates f at a or b, so an integrand with an integrable endpoint
 /// singularity, or one only defined on the open interval (e.g. 1/(g(x) − δ) with a
@@ -187,6 +187,43 @@ mod tests {
         );
         assert!(q.value.abs() < 1e-15, "{}", q.value);
         assert_eq!(calls.get(), 15);
+    }
+
+    /// An integrand that 4000 panels cannot resolve (sin 10⁵x on [0, 1], 16 000 periods):
+    /// the panel budget stops the bisection after 4000 panels (5 evaluations each, and the
+    /// first whole panel's), the unresolved disagreement in the error estimate. The
+    /// integrand counts its calls and panics past the budget, so a broken stop rule fails
+    /// here instead of hanging.
+    #[test]
+    fn the_panel_budget_stops_an_unresolvable_integrand() {
+        // The budget's 4000 panels, the first whole panel, and one pair of halves for each
+        // pending level (≤ 60) once it is spent.
+        let (budget, limit) = (
+            5 * (super::MAX_PANELS + 1),
+            5 * (super::MAX_PANELS + 1 + 2 * 60),
+        );
+        let calls = core::cell::Cell::new(0);
+        let q = integrate(
+            |x: f64| {
+                calls.set(calls.get() + 1);
+                assert!(calls.get() <= limit, "more than {limit} evaluations");
+                (1e5 * x).sin()
+            },
+            0.0,
+            1.0,
+            1e-9,
+        );
+        assert!(
+            (budget..=limit).contains(&calls.get()),
+            "{} evaluations",
+            calls.get()
+        );
+        assert!(
+            q.value.abs() <= 1.0 && q.error > 1e-9,
+            "{} ± {}",
+            q.value,
+            q.error
+        );
     }
 
     /// An empty or reversed interval integrates to 0.
