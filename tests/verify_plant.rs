@@ -112,3 +112,41 @@ fn printed_inertia_is_not_positive_definite_for_every_arm() {
     println!("{c}");
     assert_eq!(c.property, Property::MassMatrixPositiveDefinite);
 }
+
+/// The perturbed arms span ±30 % of every parameter of the nominal one (m1, m2, r1, r2, j1,
+/// j2 each scaled by its own factor in [0.7, 1.3]), g and the forms kept.
+#[test]
+fn the_perturbed_arms_span_every_parameter() {
+    use proptest::strategy::ValueTree;
+    use proptest::test_runner::TestRunner;
+    let nominal = TwoLinkParams::paper();
+    let strategy = strategies::two_link_params(nominal, 0.3);
+    let mut runner = TestRunner::deterministic();
+    let arms: Vec<TwoLinkParams<f64>> = (0..200)
+        .map(|_| strategy.new_tree(&mut runner).unwrap().current())
+        .collect();
+    type Field = fn(&TwoLinkParams<f64>) -> f64;
+    let fields: [(&str, Field); 6] = [
+        ("m1", |p| p.m1),
+        ("m2", |p| p.m2),
+        ("r1", |p| p.r1),
+        ("r2", |p| p.r2),
+        ("j1", |p| p.j1),
+        ("j2", |p| p.j2),
+    ];
+    for (name, field) in fields {
+        let ratios: Vec<f64> = arms.iter().map(|p| field(p) / field(&nominal)).collect();
+        let (lo, hi) = ratios
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(a, b), &r| (a.min(r), b.max(r)));
+        assert!(lo >= 0.7 && hi <= 1.3, "{name}: ratios in [{lo}, {hi}]");
+        assert!(
+            lo < 0.75 && hi > 1.25,
+            "{name}: ratios only in [{lo}, {hi}]"
+        );
+    }
+    assert!(
+        arms.iter()
+            .all(|p| p.g == nominal.g && p.inertia == nominal.inertia)
+    );
+}
