@@ -1,6 +1,6 @@
 //! Guards the `validate()` of every check configuration in `slidemode::verify` (and the
-//! parameter checks the check functions make inline): each default (or documented valid)
-//! configuration passes; every rule, broken alone from that configuration, is refused
+//! interval check `check_saturated_gain` makes on its arguments): each default (or
+//! documented valid) configuration passes; every rule, broken alone from it, is refused
 //! with the exact parameter name (and offending value); every rule's boundary (a range
 //! with min = max, a magnitude exactly 0, a band just below its limit) passes, so that a
 //! removed rule or a flipped comparison fails here; and every public check function
@@ -510,8 +510,7 @@ fn check_gain_interval_refuses_an_invalid_config_before_running() {
 }
 
 // ---------------------------------------------------------------------------------------
-// PlestanCheckConfig (src/verify/gain_bound.rs: no validate, checked inside
-// check_plestan_gain)
+// PlestanCheckConfig (src/verify/gain_bound.rs)
 
 fn plestan() -> PlestanAdaptiveGain<f64> {
     PlestanAdaptiveGain::new(PlestanGainParams {
@@ -536,35 +535,16 @@ fn plestan_every_rule_rejects_and_its_boundary_passes() {
 }
 
 #[test]
-fn check_plestan_gain_refuses_each_invalid_parameter_before_running() {
+fn check_plestan_gain_refuses_an_invalid_config_before_running() {
+    // A reversed range (it used to panic in the sampling strategy); each rule is
+    // plestan_every_rule_rejects_and_its_boundary_passes'.
     let p = plestan();
-    let d = PlestanCheckConfig {
+    let config = PlestanCheckConfig {
         cases: 1,
+        sliding: (5.0, 1e-3),
         ..Default::default()
     };
-    for (config, name, value) in [
-        (PlestanCheckConfig { horizon: 0.0, ..d }, "horizon", 0.0),
-        (
-            PlestanCheckConfig {
-                horizon: f64::NAN,
-                ..d
-            },
-            "horizon",
-            f64::NAN,
-        ),
-        (PlestanCheckConfig { step: -1e-3, ..d }, "step", -1e-3),
-        (
-            PlestanCheckConfig {
-                step: f64::INFINITY,
-                ..d
-            },
-            "step",
-            f64::INFINITY,
-        ),
-        (PlestanCheckConfig { cases: 0, ..d }, "cases", 0.0),
-    ] {
-        refused_config(check_plestan_gain(&p, &p, &config), name, value);
-    }
+    refused_config(check_plestan_gain(&p, &p, &config), "sliding", 5.0);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -857,8 +837,7 @@ fn check_super_twisting_refuses_an_invalid_config_before_running() {
 }
 
 // ---------------------------------------------------------------------------------------
-// AdaptiveSuperTwistingCheckConfig (src/verify/super_twisting.rs: no validate, checked
-// inside check_adaptive_super_twisting)
+// AdaptiveSuperTwistingCheckConfig (src/verify/super_twisting.rs)
 
 fn ast() -> AdaptiveSuperTwistingReachingLaw<f64> {
     AdaptiveSuperTwistingReachingLaw::new(AdaptiveSuperTwistingParams {
@@ -887,72 +866,25 @@ fn adaptive_super_twisting_every_rule_rejects_and_its_boundary_passes() {
 }
 
 #[test]
-fn check_adaptive_super_twisting_refuses_each_invalid_parameter_before_running() {
+fn check_adaptive_super_twisting_refuses_an_invalid_config_before_running() {
+    // A reversed range (it used to panic in the sampling strategy); each rule is
+    // adaptive_super_twisting_every_rule_rejects_and_its_boundary_passes'.
     let law = ast();
-    let d = AdaptiveSuperTwistingCheckConfig {
+    let config = AdaptiveSuperTwistingCheckConfig {
         cases: 1,
+        lipschitz: (2.0, 0.1),
         ..Default::default()
     };
-    for (config, name, value) in [
-        (
-            AdaptiveSuperTwistingCheckConfig { horizon: 0.0, ..d },
-            "horizon",
-            0.0,
-        ),
-        (
-            AdaptiveSuperTwistingCheckConfig {
-                horizon: f64::INFINITY,
-                ..d
-            },
-            "horizon",
-            f64::INFINITY,
-        ),
-        (
-            AdaptiveSuperTwistingCheckConfig { step: 0.0, ..d },
-            "step",
-            0.0,
-        ),
-        (
-            AdaptiveSuperTwistingCheckConfig {
-                step: f64::NAN,
-                ..d
-            },
-            "step",
-            f64::NAN,
-        ),
-        (
-            AdaptiveSuperTwistingCheckConfig {
-                disturbance: -f64::MIN_POSITIVE,
-                ..d
-            },
-            "disturbance",
-            -f64::MIN_POSITIVE,
-        ),
-        (
-            AdaptiveSuperTwistingCheckConfig {
-                disturbance: f64::INFINITY,
-                ..d
-            },
-            "disturbance",
-            f64::INFINITY,
-        ),
-        (
-            AdaptiveSuperTwistingCheckConfig { cases: 0, ..d },
-            "cases",
-            0.0,
-        ),
-    ] {
-        refused_config(
-            check_adaptive_super_twisting(&law, law.params(), &config),
-            name,
-            value,
-        );
-        refused_config(
-            check_adaptive_super_twisting_law(&law, &config),
-            name,
-            value,
-        );
-    }
+    refused_config(
+        check_adaptive_super_twisting(&law, law.params(), &config),
+        "lipschitz",
+        2.0,
+    );
+    refused_config(
+        check_adaptive_super_twisting_law(&law, &config),
+        "lipschitz",
+        2.0,
+    );
 }
 
 // ---------------------------------------------------------------------------------------

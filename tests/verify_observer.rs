@@ -38,36 +38,10 @@ fn no_observer_meets_the_k_equals_zero_bound() {
         .unwrap_or_else(|e| panic!("{e}"));
 }
 
-/// The observer of Eq. (11) with a claim twice as fast as the truth.
-struct Overclaimed(DisturbanceObserver<f64, 2>);
-
-impl Observer<f64, 2> for Overclaimed {
-    type State = SVector<f64, 2>;
-    fn initial_state(&self, ctx: &Context<f64, 2>) -> SVector<f64, 2> {
-        self.0.initial_state(ctx)
-    }
-    fn estimate(&self, z: &SVector<f64, 2>, ctx: &Context<f64, 2>) -> SVector<f64, 2> {
-        self.0.estimate(z, ctx)
-    }
-    fn state_rate(
-        &self,
-        z: &SVector<f64, 2>,
-        ctx: &Context<f64, 2>,
-        applied: &AppliedControl<f64, 2>,
-    ) -> SVector<f64, 2> {
-        self.0.state_rate(z, ctx, applied)
-    }
-}
-
-impl ObserverGuarantee<f64, 2> for Overclaimed {
-    fn error_decay_rate(&self) -> SVector<f64, 2> {
-        self.0.gain() * 2.0
-    }
-}
-
 #[test]
 fn an_overclaimed_decay_rate_is_rejected() {
-    let observer = Overclaimed(DisturbanceObserver::uniform(40.0).unwrap());
+    // The observer of Eq. (11) with a claim twice as fast as the truth.
+    let observer = ClaimsRate(DisturbanceObserver::uniform(40.0).unwrap(), 80.0);
     let err = check_observer(&observer, &ObserverCheckConfig::default()).unwrap_err();
     let c = err.counterexample().expect("a counterexample");
     println!("{c}");
