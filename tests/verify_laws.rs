@@ -489,3 +489,162 @@ fn the_pointwise_disturbance_by_hand() {
     };
     assert_eq!(case.disturbance(), SVector::from([2.0, 0.0, -1.0]));
 }
+
+// ---------------------------------------------------------------------------------
+// The pointwise checks' tolerances by hand: one joint, one case, the slack each check
+// records computed from its formula (check_reaching_case's doc), and a flaw just past
+// each tolerance rejected.
+// ---------------------------------------------------------------------------------
+
+/// One joint at `s` with gain K, bound δ and alignment a (F̃ = a·δ·sgn s), the worst-case
+/// reaching signal, ε halfway to the band.
+fn hand_case(s: f64, gain: f64, delta: f64, alignment: f64) -> slidemode::verify::ReachingCase<1> {
+    use slidemode::state::{JointState, TrackingError};
+    slidemode::verify::ReachingCase {
+        s: SVector::from([s]),
+        gain,
+        disturbance_bound: delta,
+        alignment: SVector::from([alignment]),
+        error: TrackingError {
+            e1: SVector::zeros(),
+            e2: SVector::zeros(),
+        },
+        state: JointState::new(SVector::zeros(), SVector::zeros()),
+        target_fraction: 0.5,
+        signal: DisturbanceSignal::Adversarial,
+    }
+}
+
+fn min_slack(report: &slidemode::verify::Report, p: Property) -> f64 {
+    report.tally(p).expect("the property was checked").min_slack
+}
+
+/// ṡ = −K sgn(s) − β: r(−s) + r(s) = −2β, a bias of rounding size; it claims
+/// g = K − 2β so that only oddness is at stake.
+struct SlightlyBiased(f64);
+
+impl ReachingLaw<f64, 1> for SlightlyBiased {
+    type State = ();
+
+    fn rate(&self, s: &SVector<f64, 1>, ctx: &ReachingContext<'_, f64, 1>) -> SVector<f64, 1> {
+        SVector::from([-ctx.gain[0] * sign(s[0]) - self.0])
+    }
+}
+
+impl ReachingGuarantee<f64> for SlightlyBiased {
+    fn reaching_speed(&self, gain: f64, _x: f64) -> f64 {
+        gain - 2.0 * self.0
+    }
+    fn is_continuous(&self) -> bool {
+        false
+    }
+}
+
+/// Oddness allows 1e-12·(1 + ‖r(s)‖∞): at K = 0.01, s = −1 (|r| = K − β) a bias of
+/// 4e-13 (asymmetry 8e-13) passes with that slack, 6e-13 (1.2e-12) is rejected.
+#[test]
+fn the_oddness_tolerance_by_hand() {
+    let (k, case) = (0.01, hand_case(-1.0, 0.01, 0.0, 1.0));
+    let tol = |beta: f64| 1e-12 * (1.0 + (k - beta));
+    let law = SlightlyBiased(4e-13);
+    let mut report = slidemode::verify::Report::default();
+    check_reaching_case(&law, &law, &case, 400, &mut report).unwrap();
+    let slack = min_slack(&report, Property::Oddness);
+    let expected = tol(4e-13) - 8e-13;
+    assert!((slack - expected).abs() < 1e-16, "{slack} vs {expected}");
+
+    let law = SlightlyBiased(6e-13);
+    let c = check_reaching_case(&law, &law, &case, 400, &mut report).unwrap_err();
+    assert_eq!(c.property, Property::Oddness, "{c}");
+    assert!((c.measured.1 - 1.2e-12).abs() < 1e-16, "{c}");
+    assert!((c.bound - tol(6e-13)).abs() < 1e-18, "{c}");
+}
+
+/// Continuity at p = sᵢ allows J(h_small) ≤ 1e-2·J(h_large) + 1e-9·(1 + ‖r‖∞) with
+/// h = 1e-12·|sᵢ| and 1e-3·|sᵢ|. The exponential law ṡ = −K sgn(s) − k s at s = 2 has
+/// J(h) = 2kh and |r| = K + 2k.
+#[test]
+fn the_continuity_tolerance_by_hand() {
+    let (big_k, k, s) = (1.0, 3.0, 2.0);
+    let law = ExponentialReachingLaw::new(k, Switching::Sign).unwrap();
+    let mut report = slidemode::verify::Report::default();
+    check_reaching_case(&law, &law, &hand_case(s, big_k, 0.0, 1.0), 400, &mut report).unwrap();
+    let jump = |h: f64| 2.0 * k * h;
+    let allowed = 1e-2 * jump(1e-3 * s) + 1e-9 * (1.0 + big_k + k * s);
+    let expected = allowed - jump(1e-12 * s);
+    let slack = min_slack(&report, Property::Continuity);
+    assert!((slack - expected).abs() < 1e-13, "{slack} vs {expected}");
+}
+
+/// ṡ = −K sgn(s) below |s| = 2 and −2K sgn(s) from there: faster than the constant rate
+/// (it claims g = K), with a jump at |s| = 2 that the continuity check finds.
+struct SteppedGain;
+
+impl ReachingLaw<f64, 1> for SteppedGain {
+    type State = ();
+
+    fn rate(&self, s: &SVector<f64, 1>, ctx: &ReachingContext<'_, f64, 1>) -> SVector<f64, 1> {
+        let factor = if s[0].abs() >= 2.0 { 2.0 } else { 1.0 };
+        SVector::from([-factor * ctx.gain[0] * sign(s[0])])
+    }
+}
+
+impl ReachingGuarantee<f64> for SteppedGain {
+    fn reaching_speed(&self, gain: f64, _x: f64) -> f64 {
+        gain
+    }
+    fn is_continuous(&self) -> bool {
+        false
+    }
+}
+
+#[test]
+fn a_jump_away_from_the_surface_is_reported_where_it_is() {
+    let mut report = slidemode::verify::Report::default();
+    let case = hand_case(2.0, 3.0, 0.0, 1.0);
+    let c = check_reaching_case(&SteppedGain, &SteppedGain, &case, 400, &mut report).unwrap_err();
+    assert_eq!(c.property, Property::Continuity, "{c}");
+    assert_eq!(&*c.note, "r jumps away from s = 0");
+    // J = |−2K − (−K)| = K at both step sizes.
+    assert_eq!(c.measured.1, 3.0);
+    assert_eq!(c.input("J(h_large)"), Some(&3.0.into()));
+    assert_eq!(c.input("at sᵢ ="), Some(&2.0.into()));
+    assert_eq!(c.input("h_small"), Some(&2e-12.into()));
+    assert!((c.bound - (1e-2 * 3.0 + 1e-9 * 7.0)).abs() < 1e-15, "{c}");
+    // Below the step the law is the constant-rate law and passes.
+    check_reaching_case(
+        &SteppedGain,
+        &SteppedGain,
+        &hand_case(1.0, 3.0, 0.0, 1.0),
+        400,
+        &mut report,
+    )
+    .unwrap();
+}
+
+/// The constant-rate law at s = −3, K = 2 and the worst-case disturbance (a = 1, δ = 0.5,
+/// F̃ = −0.5): V̇ = s(r + F̃) = −3·(2 − 0.5) = −4.5 = −(K − δ)|s| exactly, so the decrease
+/// slack is the tolerance 1e-12·|s|·(|r| + δ) = 7.5e-12; a claim 1e-9 faster is rejected.
+#[test]
+fn the_decrease_tolerance_by_hand() {
+    let law = ConstantRateReachingLaw::new(Switching::Sign).unwrap();
+    let case = hand_case(-3.0, 2.0, 0.5, 1.0);
+    let mut report = slidemode::verify::Report::default();
+    check_reaching_case(&law, &law, &case, 400, &mut report).unwrap();
+    let slack = min_slack(&report, Property::LyapunovDecrease);
+    assert!((slack - 7.5e-12).abs() < 1e-15, "{slack}");
+
+    struct Faster(ConstantRateReachingLaw<f64>);
+    impl ReachingGuarantee<f64> for Faster {
+        fn reaching_speed(&self, gain: f64, x: f64) -> f64 {
+            self.0.reaching_speed(gain, x) + 1e-9
+        }
+        fn is_continuous(&self) -> bool {
+            false
+        }
+    }
+    let c = check_reaching_case(&law, &Faster(law), &case, 400, &mut report).unwrap_err();
+    assert_eq!(c.property, Property::LyapunovDecrease, "{c}");
+    assert_eq!(c.measured.1, -4.5);
+    assert!((c.bound - -(1.5 + 1e-9) * 3.0).abs() < 1e-15, "{c}");
+}
