@@ -341,3 +341,61 @@ fn a_hand_written_run_and_each_way_it_can_fail() {
     let late = ClosedLoopClaim { from: 2.0, ..claim };
     assert_eq!(fails(HAND_S, HAND_E, &late).property, Property::Harness);
 }
+
+/// The drawn cases span the configured ranges: q(0) ∈ q_center ± q_spread, |q̇(0)| ≤
+/// qd_max, |α| ≤ uncertainty, |dᵢ| ≤ disturbance, ω in its range and φ ∈ [0, 2π], each
+/// reaching both ends (within 10 % of its width) over 300 cases.
+#[test]
+fn the_drawn_cases_span_the_configured_ranges() {
+    use proptest::strategy::{Strategy, ValueTree};
+    use proptest::test_runner::TestRunner;
+    use slidemode::verify::{ClosedLoopCase, closed_loop_case};
+    let config = ClosedLoopCheckConfig {
+        q_center: 0.4,
+        q_spread: 1.5,
+        qd_max: 2.0,
+        uncertainty: 0.3,
+        disturbance: 18.0,
+        omega: (0.5, 6.0),
+        ..ClosedLoopCheckConfig::default()
+    };
+    let strategy = closed_loop_case::<2>(&config);
+    let mut runner = TestRunner::deterministic();
+    let cases: Vec<ClosedLoopCase<2>> = (0..300)
+        .map(|_| strategy.new_tree(&mut runner).unwrap().current())
+        .collect();
+    type Draw = fn(&ClosedLoopCase<2>) -> [f64; 2];
+    let ranges: [(&str, Draw, f64, f64); 8] = [
+        ("q(0)", |c| c.initial.q.into(), -1.1, 1.9),
+        ("q̇(0)", |c| c.initial.qd.into(), -2.0, 2.0),
+        ("α_M", |c| [c.uncertainty.mass; 2], -0.3, 0.3),
+        ("α_C", |c| [c.uncertainty.coriolis; 2], -0.3, 0.3),
+        ("α_G", |c| [c.uncertainty.gravity; 2], -0.3, 0.3),
+        ("amplitude", |c| c.disturbance.amplitude.into(), -18.0, 18.0),
+        ("ω", |c| c.disturbance.omega.into(), 0.5, 6.0),
+        (
+            "φ",
+            |c| c.disturbance.phase.into(),
+            0.0,
+            core::f64::consts::TAU,
+        ),
+    ];
+    for (name, draw, lo, hi) in ranges {
+        let values: Vec<f64> = cases.iter().flat_map(draw).collect();
+        let (min, max) = values
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                (a.min(x), b.max(x))
+            });
+        let margin = 1e-12 * (1.0 + lo.abs().max(hi.abs()));
+        assert!(
+            min >= lo - margin && max <= hi + margin,
+            "{name}: drawn in [{min}, {max}], configured [{lo}, {hi}]"
+        );
+        let near = 0.1 * (hi - lo);
+        assert!(
+            min < lo + near && max > hi - near,
+            "{name}: only [{min}, {max}] of [{lo}, {hi}]"
+        );
+    }
+}

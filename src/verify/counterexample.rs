@@ -412,3 +412,96 @@ impl fmt::Display for Report {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_counterexample_prints_its_inputs_measured_value_bound_and_note() {
+        let c = Counterexample::new(
+            Property::Oddness,
+            ("‖r(−s) + r(s)‖∞", 0.25),
+            Relation::AtMost,
+            1e-12,
+            "1e-12·(1 + ‖r(s)‖∞)",
+        )
+        .with("s", Value::Vector(vec![0.0, -2.5, 12345.0]))
+        .with("K", 0.001)
+        .with("disturbance", "adversarial")
+        .note("a note");
+        // The names are padded to the widest, "‖r(−s) + r(s)‖∞" (15 characters).
+        let expected = "counterexample to \"oddness: r(−s) = −r(s)\"\n\
+            \x20 s               = [0.000000, -2.500000, 1.234500e4]\n\
+            \x20 K               = 0.001000\n\
+            \x20 disturbance     = adversarial\n\
+            \x20 ‖r(−s) + r(s)‖∞ = 0.250000\n\
+            \x20 bound           = 1.000000e-12   (‖r(−s) + r(s)‖∞ must be ≤ 1e-12·(1 + ‖r(s)‖∞))\n\
+            \x20 note: a note\n";
+        assert_eq!(c.to_string(), expected);
+        // Without a note, no note line; short names pad to 5.
+        let c = Counterexample::new(Property::Harness, ("t", 3.0), Relation::Below, 2.0, "T");
+        assert_eq!(
+            c.to_string(),
+            "counterexample to \"the verification harness completed\"\n\
+             \x20 t     = 3.000000\n\
+             \x20 bound = 2.000000   (t must be < T)\n"
+        );
+    }
+
+    #[test]
+    fn numbers_print_fixed_from_1e_minus_3_to_below_1e4_and_as_exponents_elsewhere() {
+        for (x, text) in [
+            (0.0, "0.000000"),
+            (1e-3, "0.001000"),
+            (-1e-3, "-0.001000"),
+            (9.99e-4, "9.990000e-4"),
+            (9999.5, "9999.500000"),
+            (1e4, "1.000000e4"),
+            (-2e5, "-2.000000e5"),
+            (f64::INFINITY, "inf"),
+        ] {
+            assert_eq!(Value::Scalar(x).to_string(), text, "{x}");
+        }
+        assert_eq!(Value::Vector(vec![]).to_string(), "[]");
+        assert_eq!(Value::Vector(vec![1.0]).to_string(), "[1.000000]");
+        assert_eq!(
+            Value::Vector(vec![1.0, 2e-5]).to_string(),
+            "[1.000000, 2.000000e-5]"
+        );
+    }
+
+    #[test]
+    fn relations_print_as_their_symbols() {
+        let symbols = [
+            (Relation::AtMost, "≤"),
+            (Relation::Below, "<"),
+            (Relation::Above, ">"),
+            (Relation::AtLeast, "≥"),
+            (Relation::Equal, "="),
+        ];
+        for (relation, symbol) in symbols {
+            assert_eq!(relation.to_string(), symbol);
+        }
+    }
+
+    #[test]
+    fn a_report_prints_each_property_with_its_evaluations_and_slack() {
+        let mut report = Report {
+            cases: 3,
+            ..Report::default()
+        };
+        report.record(Property::Oddness, 0.5);
+        report.record(Property::Oddness, 2e-13);
+        report.declare(Property::ReachingTime);
+        let pad = |p: Property| " ".repeat(58 - p.statement().chars().count());
+        let expected = format!(
+            "passed 3 random cases:\n\
+             \x20 holds  oddness: r(−s) = −r(s){}       2 evaluations, min slack 2.000000e-13\n\
+             \x20 holds  finite-time reaching: t(|s| ≤ ε) ≤ the law's bound{}       0 evaluations, min slack —\n",
+            pad(Property::Oddness),
+            pad(Property::ReachingTime),
+        );
+        assert_eq!(report.to_string(), expected);
+    }
+}
