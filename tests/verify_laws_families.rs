@@ -477,3 +477,29 @@ fn theorem1_holds_for_projected_eq17_with_the_ideal_gain_inside() {
     check_adaptive_lyapunov::<_, _, 2>(&paper_law(), &law, &config)
         .unwrap_or_else(|e| panic!("{e}"));
 }
+
+/// The gain Lyapunov terms V̇_K = K̃·K̇/ξ (σ-modification, ξ = 2.5) and K̃·K̇/K̄
+/// (Plestan, K̄ = 10) by hand, a projection keeping its inner law's term and clamping
+/// the sampled states into [K_min, K_max].
+#[test]
+fn the_gain_lyapunov_terms_by_hand() {
+    use slidemode::verify::AdaptationGuarantee;
+    let (error, rate) = (SVector::from([1.0, 2.0]), SVector::from([3.0, -0.5]));
+    // K̃·K̇ = 3 − 1 = 2.
+    assert_eq!(sigma(0.0).gain_lyapunov_rate(&error, &rate), 0.8);
+    assert_eq!(plestan().gain_lyapunov_rate(&error, &rate), 0.2);
+    let projected = Projection::new(ProjectionParams {
+        k_min: 0.5,
+        k_max: 4.0,
+        inner: sigma(0.0),
+    })
+    .unwrap();
+    assert_eq!(projected.gain_lyapunov_rate(&error, &rate), 0.8);
+    let sample = SVector::from([0.1, 9.0]);
+    assert_eq!(sigma(0.0).admissible_state(&sample), sample);
+    assert_eq!(plestan().admissible_state(&sample), sample);
+    assert_eq!(
+        projected.admissible_state(&sample),
+        SVector::from([0.5, 4.0])
+    );
+}

@@ -49,6 +49,24 @@ pub fn cases(default: u32) -> u32 {
         .unwrap_or(default)
 }
 
+/// Shrinking re-runs simulations: at most this many shrink steps…
+const MAX_SHRINK_ITERS: u32 = 2048;
+/// …and this long (ms) per failure.
+const MAX_SHRINK_TIME_MS: u32 = 20_000;
+
+/// The proptest configuration of [`run_cases`]: `cases` cases from the fixed seed, no
+/// regression files (library runs leave nothing behind), shrinking capped.
+fn runner_config(cases: u32, seed: u64) -> Config {
+    Config {
+        cases,
+        rng_seed: RngSeed::Fixed(seed),
+        failure_persistence: None,
+        max_shrink_iters: MAX_SHRINK_ITERS,
+        max_shrink_time: MAX_SHRINK_TIME_MS,
+        ..Config::default()
+    }
+}
+
 /// Runs `check` on `cases` values of `strategy` drawn from the seeded RNG `seed`
 /// (reproducible), each check recording its slack in a [`Report`]. On failure, proptest
 /// shrinks the input and the minimal one's [`Counterexample`] is returned.
@@ -69,17 +87,7 @@ pub fn run_cases<S: Strategy>(
         }
         .into());
     }
-    let config = Config {
-        cases,
-        rng_seed: RngSeed::Fixed(seed),
-        // Library runs leave no regression files behind.
-        failure_persistence: None,
-        // Shrinking re-runs simulations: cap it (iterations and 20 s).
-        max_shrink_iters: 2048,
-        max_shrink_time: 20_000,
-        ..Config::default()
-    };
-    let mut runner = TestRunner::new(config);
+    let mut runner = TestRunner::new(runner_config(cases, seed));
     let report = RefCell::new(Report::default());
     let outcome = runner.run(strategy, |value| {
         let mut local = Report::default();
@@ -124,5 +132,44 @@ pub fn run_cases<S: Strategy>(
         )
         .note(format!("proptest aborted the run: {reason}"))
         .into()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The environment (PROPTEST_DISABLE_FAILURE_PERSISTENCE, PROPTEST_MAX_SHRINK_*) does
+    /// not change what a library check does: no regression files, the shrink caps.
+    #[test]
+    fn the_runner_writes_no_files_and_caps_shrinking() {
+        let config = runner_config(7, 42);
+        assert_eq!(config.cases, 7);
+        assert_eq!(config.rng_seed, RngSeed::Fixed(42));
+        assert!(config.failure_persistence.is_none());
+        assert_eq!(config.max_shrink_iters, 2048);
+        assert_eq!(config.max_shrink_time, 20_000);
+    }
+
+    /// A check that always fails on a long vector: shrinking stops after the cap (the
+    /// vector's shrinking alone would take thousands of steps).
+    #[test]
+    fn shrinking_stops_at_its_cap() {
+        let calls = core::cell::Cell::new(0u32);
+        let strategy = proptest::collection::vec(0u32..1000, 5000);
+        let err = run_cases(1, 3, &strategy, |_, _| {
+            calls.set(calls.get() + 1);
+            Err(Counterexample::new(
+                Property::Harness,
+                ("x", 1.0),
+                Relation::AtMost,
+                0.0,
+                "0",
+            ))
+        })
+        .unwrap_err();
+        assert!(err.counterexample().is_some(), "{err}");
+        let n = calls.get();
+        assert!(n > 100 && n <= 1 + MAX_SHRINK_ITERS + 1, "{n} calls");
     }
 }
