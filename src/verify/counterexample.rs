@@ -504,4 +504,28 @@ mod tests {
         );
         assert_eq!(report.to_string(), expected);
     }
+
+    #[test]
+    fn merged_reports_add_cases_and_evaluations_and_keep_the_smallest_slack() {
+        let mut a = Report {
+            cases: 3,
+            ..Report::default()
+        };
+        a.record(Property::Oddness, 0.5);
+        a.record(Property::Oddness, 0.25);
+        let mut b = Report {
+            cases: 4,
+            ..Report::default()
+        };
+        b.record(Property::Oddness, 0.125);
+        b.record(Property::Continuity, 2.0);
+        a.merge(&b);
+        assert_eq!(a.cases, 7);
+        let tally = |p| *a.tally(p).unwrap();
+        assert_eq!(tally(Property::Oddness).evaluations, 3);
+        assert_eq!(tally(Property::Oddness).min_slack, 0.125);
+        assert_eq!(tally(Property::Continuity).evaluations, 1);
+        assert_eq!(tally(Property::Continuity).min_slack, 2.0);
+        assert_eq!(a.properties.len(), 2);
+    }
 }
