@@ -4,6 +4,7 @@
 
 use super::adaptive::AdaptationGuarantee;
 use super::counterexample::{Counterexample, Property, Relation, Report};
+use super::harness::rk4;
 use super::runner::{VerifyError, cases, run_cases};
 use super::strategies;
 use crate::adaptation::{AdaptationLaw, PlestanAdaptiveGain, Projection, SigmaModification};
@@ -261,11 +262,7 @@ where
                 }
             }
         }
-        let k1 = f(t, &k);
-        let k2 = f(t + h / 2.0, &(k + k1 * (h / 2.0)));
-        let k3 = f(t + h / 2.0, &(k + k2 * (h / 2.0)));
-        let k4 = f(t + h, &(k + k3 * h));
-        let increment = (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+        let increment = rk4(f, t, &k, h, &f(t, &k)) - k;
         for i in 0..N {
             let (lo, hi) = intervals[i];
             if k[i] >= lo && k[i] <= hi {
@@ -443,11 +440,7 @@ where
                 .with("t", t)
                 .with("s(t)", y[0]));
             }
-            let k1 = rhs(t, &y);
-            let k2 = rhs(t + h / 2.0, &(y + k1 * (h / 2.0)));
-            let k3 = rhs(t + h / 2.0, &(y + k2 * (h / 2.0)));
-            let k4 = rhs(t + h, &(y + k3 * h));
-            y += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+            y = rk4(rhs, t, &y, h, &rhs(t, &y));
             t += h;
         }
         Ok(())

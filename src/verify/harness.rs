@@ -1,7 +1,10 @@
 //! The verification harness: a scalar RK4 integrator that reports when |s| first
 //! reaches a band, and the bounded disturbance signals it is driven with.
 
+use crate::sim::ode::{OdeState, rk4_step_from};
+use core::convert::Infallible;
 use core::f64::consts::PI;
+use nalgebra::Vector1;
 
 /// A disturbance F̃(t, s) with |F̃| ≤ δ, as the checkers feed it to a scalar channel
 /// ṡ = r(s) + F̃. Each value is a fraction of the bound δ.
@@ -98,6 +101,14 @@ pub struct StepPolicy {
     pub max_steps: u32,
 }
 
+/// One classical RK4 step of ẏ = f(t, y) from its first stage k1 = f(t, y): the crate's
+/// [`rk4_step_from`] (Kutta 1901; its order is measured in tests/integrator_suite.rs) for a
+/// right-hand side that cannot fail. The checkers' own simulations all step with it.
+pub(crate) fn rk4<S: OdeState<f64>>(f: impl Fn(f64, &S) -> S, t: f64, y: &S, h: f64, k1: &S) -> S {
+    let Ok(next) = rk4_step_from(&mut |t, y: &S| Ok::<_, Infallible>(f(t, y)), t, y, h, k1);
+    next
+}
+
 /// Integrates the scalar ODE ṡ = f(t, s) from s(0) = s0 with classical RK4 until |s| ≤ ε
 /// or s changes sign (it then crossed the band inside the step), or t reaches `horizon`.
 ///
@@ -137,12 +148,8 @@ pub fn simulate_reaching(
         if jacobian > 0.0 && jacobian.is_finite() {
             h = h.min(policy.max_relative_change / jacobian);
         }
-        // RK4 (Kutta 1901; Hairer, Nørsett & Wanner, Solving ODEs I (1993), Table 1.2).
-        let k1 = rate;
-        let k2 = f(t + 0.5 * h, s + 0.5 * h * k1);
-        let k3 = f(t + 0.5 * h, s + 0.5 * h * k2);
-        let k4 = f(t + h, s + h * k3);
-        let next = s + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+        let scalar = |t: f64, s: &Vector1<f64>| Vector1::new(f(t, s[0]));
+        let next = rk4(scalar, t, &Vector1::new(s), h, &Vector1::new(rate))[0];
         steps += 1;
         if next.abs() <= epsilon || next.signum() != s.signum() {
             return ReachOutcome::Reached(Reach {

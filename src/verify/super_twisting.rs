@@ -3,6 +3,7 @@
 //! Shtessel, Taleb & Plestan's (2012) adaptive law.
 
 use super::counterexample::{Counterexample, Property, Relation, Report};
+use super::harness::rk4;
 use super::runner::{VerifyError, cases, run_cases};
 use super::strategies;
 use crate::error::{ParamError, check};
@@ -293,10 +294,7 @@ where
             .min(0.002 * z / (k1[1] + k1[2]).abs().max(1e-300))
             .min(0.002 * z * z / k1[0].abs().max(1e-300))
             .max(min_step);
-        let k2 = f(t + h / 2.0, &(y + k1 * (h / 2.0)));
-        let k3 = f(t + h / 2.0, &(y + k2 * (h / 2.0)));
-        let k4 = f(t + h, &(y + k3 * h));
-        y += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+        y = rk4(f, t, &y, h, &k1);
         t += h;
         n += 1;
     }
@@ -483,11 +481,7 @@ where
         if n == steps {
             break;
         }
-        let k1 = rhs(t, &y);
-        let k2 = rhs(t + h / 2.0, &(y + k1 * (h / 2.0)));
-        let k3 = rhs(t + h / 2.0, &(y + k2 * (h / 2.0)));
-        let k4 = rhs(t + h, &(y + k3 * h));
-        y += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+        y = rk4(rhs, t, &y, h, &rhs(t, &y));
         t += h;
     }
     let allowed = sup_first + 10.0 * speed * h;

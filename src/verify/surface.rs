@@ -4,6 +4,7 @@
 
 use super::counterexample::{Counterexample, Property, Relation, Report};
 use super::guarantee::integrated_reaching_time;
+use super::harness::rk4;
 use super::runner::{VerifyError, cases, run_cases};
 use super::strategies::sliding_value;
 use crate::context::Context;
@@ -13,7 +14,7 @@ use crate::surfaces::{
     FastTerminalSurface, IntegralSurface, LinearSurface, NonsingularFastTerminalSurface,
     NonsingularTerminalSurface, SlidingSurface, TerminalSurface,
 };
-use nalgebra::SVector;
+use nalgebra::{SVector, Vector2};
 use proptest::prelude::*;
 
 /// What a sliding surface promises once the motion is on s = 0, per joint, in the
@@ -453,20 +454,15 @@ fn reduced_step<S, const N: usize>(surface: &S, i: usize, y: (f64, f64), h: f64)
 where
     S: SurfaceGuarantee<N> + ?Sized,
 {
-    let f = |y: (f64, f64)| {
-        (
-            surface.sliding_velocity(i, y.0, y.1),
-            surface.sliding_state_rate(i, y.0, y.1),
+    let f = |_: f64, y: &Vector2<f64>| {
+        Vector2::new(
+            surface.sliding_velocity(i, y[0], y[1]),
+            surface.sliding_state_rate(i, y[0], y[1]),
         )
     };
-    let k1 = f(y);
-    let k2 = f((y.0 + 0.5 * h * k1.0, y.1 + 0.5 * h * k1.1));
-    let k3 = f((y.0 + 0.5 * h * k2.0, y.1 + 0.5 * h * k2.1));
-    let k4 = f((y.0 + h * k3.0, y.1 + h * k3.1));
-    (
-        y.0 + h / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0),
-        y.1 + h / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1),
-    )
+    let y = Vector2::new(y.0, y.1);
+    let next = rk4(f, 0.0, &y, h, &f(0.0, &y));
+    (next[0], next[1])
 }
 
 /// The relative grace on the claimed origin time (see [`check_origin`]).
