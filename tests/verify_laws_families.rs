@@ -15,7 +15,7 @@ use slidemode::laws::{
 use slidemode::verify::{
     AdaptiveCheckConfig, AdaptiveSuperTwistingCheckConfig, GainIntervalCheckConfig,
     GainIntervalGuarantee, GainRegion, PlestanCheckConfig, Property, ReachingCheckConfig,
-    ReachingGuarantee, SlidingRegion, SuperTwistingCheckConfig, SuperTwistingGuarantee,
+    ReachingGuarantee, Relation, SlidingRegion, SuperTwistingCheckConfig, SuperTwistingGuarantee,
     check_adaptive_lyapunov, check_adaptive_super_twisting, check_adaptive_super_twisting_law,
     check_gain_interval, check_plestan_gain, check_reaching_law, check_super_twisting,
 };
@@ -502,4 +502,167 @@ fn the_gain_lyapunov_terms_by_hand() {
         projected.admissible_state(&sample),
         SVector::from([0.5, 4.0])
     );
+}
+
+// ---------------------------------------------------------------------------------
+// check_gain_interval_case by hand: one joint, the interval [0, 10] claimed, M = 5,
+// h = 10 s / 2000 = 0.005 s (GainIntervalCheckConfig::default()).
+// ---------------------------------------------------------------------------------
+
+/// A hand-written adaptation of one joint: K̇ = rate(K, sY), gain(K) = handed_out(K), and
+/// the claim K ∈ [0, 10].
+#[derive(Clone, Copy)]
+struct HandGain {
+    rate: fn(f64, f64) -> f64,
+    handed_out: fn(f64) -> f64,
+}
+
+impl AdaptationLaw<f64, 1> for HandGain {
+    type State = SVector<f64, 1>;
+    fn initial_state(&self) -> SVector<f64, 1> {
+        SVector::from([1.0])
+    }
+    fn gain(&self, k: &SVector<f64, 1>) -> SVector<f64, 1> {
+        k.map(self.handed_out)
+    }
+    fn state_rate(
+        &self,
+        k: &SVector<f64, 1>,
+        s: &SVector<f64, 1>,
+        y: &SVector<f64, 1>,
+    ) -> SVector<f64, 1> {
+        SVector::from([(self.rate)(k[0], s[0] * y[0])])
+    }
+}
+
+impl GainIntervalGuarantee<1> for HandGain {
+    fn gain_interval(&self, _: f64, _: f64) -> (f64, f64) {
+        (0.0, 10.0)
+    }
+}
+
+/// K(0), the drive's a (sY = a·M when ω = 0, a·M·sin(ωt + φ) otherwise), ω and φ.
+fn gain_case(k0: f64, a: f64, omega: f64, phase: f64) -> slidemode::verify::GainIntervalCase<1> {
+    slidemode::verify::GainIntervalCase {
+        initial: SVector::from([k0]),
+        amplitude: SVector::from([a]),
+        omega: SVector::from([omega]),
+        phase: SVector::from([phase]),
+    }
+}
+
+fn check_hand_gain(
+    law: HandGain,
+    case: &slidemode::verify::GainIntervalCase<1>,
+) -> (
+    Result<(), slidemode::verify::Counterexample>,
+    slidemode::verify::Report,
+) {
+    let mut report = slidemode::verify::Report::default();
+    let config = GainIntervalCheckConfig::default();
+    let result = slidemode::verify::check_gain_interval_case(&law, &config, case, &mut report);
+    (result, report)
+}
+
+/// K̇ = 5 − K points inwards at both ends (slack |K̇| = 5 there); from K(0) = 4 the run's
+/// tightest point is its start, min(4 − 0, 10 − 4) + tol with tol = 1e-9·(1 + 10).
+#[test]
+fn the_gain_interval_slack_by_hand() {
+    let law = HandGain {
+        rate: |k, _| 5.0 - k,
+        handed_out: |k| k,
+    };
+    let (result, report) = check_hand_gain(law, &gain_case(4.0, 1.0, 0.0, 0.0));
+    result.unwrap();
+    let slack = report.tally(Property::GainBounded).unwrap().min_slack;
+    assert!((slack - (4.0 + 1.1e-8)).abs() < 1e-12, "{slack}");
+}
+
+/// The state K stays put but the gain handed out is 2K − 5: outside [0, 10] at once for
+/// K(0) = 1 (−3, below) and K(0) = 8 (11, above).
+#[test]
+fn a_gain_handed_out_beyond_the_interval_is_rejected_at_the_start() {
+    let law = HandGain {
+        rate: |_, _| 0.0,
+        handed_out: |k| 2.0 * k - 5.0,
+    };
+    for (k0, value, relation, bound) in [
+        (1.0, -3.0, Relation::AtLeast, 0.0),
+        (8.0, 11.0, Relation::AtMost, 10.0),
+    ] {
+        let (result, _) = check_hand_gain(law, &gain_case(k0, 0.5, 0.0, 0.0));
+        let c = result.unwrap_err();
+        assert_eq!(c.property, Property::GainBounded, "{c}");
+        assert_eq!(c.measured, ("gain(K)ᵢ", value), "{c}");
+        assert_eq!((c.relation, c.bound), (relation, bound), "{c}");
+        assert_eq!(c.input("t"), Some(&0.0.into()));
+        assert_eq!(c.input("K(0)"), Some(&vec![k0].into()));
+        assert_eq!(c.input("drive amplitude a·M"), Some(&vec![2.5].into()));
+    }
+}
+
+/// K̇ = 0.04·|sY|·(M − |sY|) vanishes at the sampled drives ±M and 0, so the pointwise check
+/// passes, but a constant drive sY = 0.5·M = 2.5 raises K at 0.25 /s: from K(0) = 9 the
+/// increments Δ = 0.25·h = 0.00125 are exact (a constant rate), and the state may pass
+/// 10 by one increment (+ tol) before it is a counterexample: K₈₀₁ = 10.00125 is allowed,
+/// K₈₀₂ = 10.0025 at t = 802·h = 4.01 s is not. With φ = 0, ω = 0 means a constant drive
+/// (sin φ = 0 would be no drive at all).
+#[test]
+fn a_gain_pushed_out_between_the_sampled_drives_is_caught_by_the_run() {
+    let law = HandGain {
+        rate: |_, d| 0.04 * d.abs() * (5.0 - d.abs()),
+        handed_out: |k| k.clamp(0.0, 10.0),
+    };
+    let (result, _) = check_hand_gain(law, &gain_case(9.0, 0.5, 0.0, 0.0));
+    let c = result.unwrap_err();
+    assert_eq!(c.measured.0, "Kᵢ(t)", "{c}");
+    assert!((c.measured.1 - 10.0025).abs() < 1e-9, "{c}");
+    assert_eq!((c.relation, c.bound), (Relation::AtMost, 10.0), "{c}");
+    let Some(slidemode::verify::Value::Scalar(t)) = c.input("t") else {
+        panic!("{c}")
+    };
+    assert!((t - 4.01).abs() < 1e-9, "{c}");
+    // A drive that stays at ±M (a = 1) or 0 (a = 0) never pushes it.
+    for a in [1.0, -1.0, 0.0] {
+        check_hand_gain(law, &gain_case(9.0, a, 0.0, 0.0))
+            .0
+            .unwrap();
+    }
+}
+
+/// K̇ = sY (the signed drive, not |sY|) leaves [0, 10] at its lower end under sY = −M: the
+/// pointwise check finds it there first (it checks K = lo with sY = M, −M, 0, then K = hi).
+#[test]
+fn a_gain_that_falls_under_a_negative_drive_is_rejected_at_the_lower_end() {
+    let law = HandGain {
+        rate: |_, d| d,
+        handed_out: |k| k,
+    };
+    let (result, _) = check_hand_gain(law, &gain_case(5.0, 1.0, 0.0, 0.0));
+    let c = result.unwrap_err();
+    assert_eq!(c.measured, ("K̇ᵢ", -5.0), "{c}");
+    assert_eq!((c.relation, c.bound), (Relation::AtLeast, 0.0), "{c}");
+    assert_eq!(c.input("Kᵢ"), Some(&0.0.into()));
+    assert_eq!(c.input("sᵢYᵢ"), Some(&(-5.0).into()));
+    assert_eq!(&*c.note, "at the lower end the gain still decreases");
+}
+
+/// The same push through the sinusoid's branch: sY = a·M·sin(ωt + φ) with ω = 1e-9 and
+/// φ = π/2 stays 2.5 (to 1e-17) over the run, and K̇ = c·sY·(M² − sY²) with
+/// c = 1/187.5 is 0.25 /s there (and 0 at ±M, 0): the same counterexample at t = 4.01 s.
+/// A phase taken with the wrong sign would drive K down instead, and pass.
+#[test]
+fn a_sinusoidal_drive_is_applied_with_its_frequency_and_phase() {
+    let law = HandGain {
+        rate: |_, d| d * (25.0 - d * d) / 187.5,
+        handed_out: |k| k.clamp(0.0, 10.0),
+    };
+    let case = gain_case(9.0, 0.5, 1e-9, core::f64::consts::FRAC_PI_2);
+    let c = check_hand_gain(law, &case).0.unwrap_err();
+    assert_eq!(c.measured.0, "Kᵢ(t)", "{c}");
+    let Some(slidemode::verify::Value::Scalar(t)) = c.input("t") else {
+        panic!("{c}")
+    };
+    assert!((t - 4.01).abs() < 1e-9, "{c}");
+    assert_eq!(c.input("ω"), Some(&vec![1e-9].into()));
 }
