@@ -189,3 +189,131 @@ pub fn lemma1_settling_time<T: Real>(v0: T, mu: T, eta: T) -> Option<T> {
     }
     Some(v0.powf(one - eta) / (mu * (one - eta)))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn close(a: f64, b: f64, rel: f64) -> bool {
+        (a - b).abs() <= rel * b.abs().max(1e-300)
+    }
+
+    #[test]
+    fn the_band_of_a_monotone_speed_by_hand() {
+        // g(x) = x crosses δ at δ, above and below 1 (the bracketing walks up or down).
+        for delta in [3.0, 0.3, 1e-7] {
+            let b = monotone_band(|x: f64| x, delta).unwrap();
+            assert!(close(b, delta, 1e-15) && b > delta, "{delta}: {b}");
+        }
+        let b = monotone_band(|x: f64| x * x, 2.0).unwrap();
+        assert!(close(b, 2.0_f64.sqrt(), 1e-15), "{b}");
+        // Above δ everywhere (a constant rate, or δ = 0 for g = x): no band.
+        assert_eq!(monotone_band(|_: f64| 1.0, 0.5), Some(0.0));
+        assert_eq!(monotone_band(|x: f64| x, 0.0), Some(0.0));
+        // Never above δ: no claim. The search looks up to x = 2²⁰⁰.
+        assert_eq!(monotone_band(|x: f64| x.min(5.0), 5.0), None);
+        assert_eq!(monotone_band(|x: f64| x, 2.0_f64.powi(200)), None);
+        let b = monotone_band(|x: f64| x, 2.0_f64.powi(199)).unwrap();
+        assert!(close(b, 2.0_f64.powi(199), 1e-15), "{b}");
+    }
+
+    #[test]
+    fn the_integrated_reaching_time_by_hand() {
+        // Constant rate: (|s0| − ε)/(K − δ) = (3 − 1.5)/(2 − 0.5) = 1, from either side.
+        for s0 in [3.0, -3.0] {
+            let t = integrated_reaching_time(|_: f64| 2.0, s0, 0.5, 1.5).unwrap();
+            assert!(t >= 1.0 && close(t, 1.0, 1e-9), "{t}");
+        }
+        // g = x, δ = 1: ∫₂⁴ dx/(x − 1) = ln 3.
+        let t = integrated_reaching_time(|x: f64| x, 4.0, 1.0, 2.0).unwrap();
+        let ln3 = 3.0_f64.ln();
+        assert!(t >= ln3 && close(t, ln3, 1e-9), "{t}");
+        // A negative ε counts from 0: g = 1 + x, ∫₀¹ dx/(1 + x) = ln 2.
+        let t = integrated_reaching_time(|x: f64| 1.0 + x, 1.0, 0.0, -1.0).unwrap();
+        let ln2 = 2.0_f64.ln();
+        assert!(t >= ln2 && close(t, ln2, 1e-9), "{t}");
+        // Already within ε; or g ≤ δ on (ε, |s0|) (here below x = 1): no claim.
+        assert_eq!(
+            integrated_reaching_time(|_: f64| 2.0, 1.0, 0.5, 1.5),
+            Some(0.0)
+        );
+        assert_eq!(
+            integrated_reaching_time(|_: f64| 2.0, 1.5, 0.5, 1.5),
+            Some(0.0)
+        );
+        assert_eq!(integrated_reaching_time(|x: f64| x, 4.0, 1.0, 0.5), None);
+        assert_eq!(integrated_reaching_time(|_: f64| 0.5, 4.0, 0.5, 1.0), None);
+    }
+
+    #[test]
+    fn lemma1_settling_time_by_hand() {
+        // V0^{1−η}/(μ(1 − η)) = 4^{1/2}/(2·1/2) = 2; 8^{2/3}/(3·2/3) = 2.
+        assert_eq!(lemma1_settling_time(4.0, 2.0, 0.5), Some(2.0));
+        let t = lemma1_settling_time(8.0, 3.0, 1.0 / 3.0).unwrap();
+        assert!(close(t, 2.0, 1e-14), "{t}");
+        assert_eq!(lemma1_settling_time(0.0, 2.0, 0.5), Some(0.0));
+        for (v0, mu, eta) in [
+            (-1.0, 2.0, 0.5),
+            (4.0, 0.0, 0.5),
+            (4.0, 2.0, 0.0),
+            (4.0, 2.0, 1.0),
+        ] {
+            assert_eq!(lemma1_settling_time(v0, mu, eta), None, "{v0} {mu} {eta}");
+        }
+    }
+
+    /// g(x; K) = K·x and nothing else: the provided methods derive the rest.
+    struct Proportional;
+    impl ReachingGuarantee<f64> for Proportional {
+        fn reaching_speed(&self, gain: f64, x: f64) -> f64 {
+            gain * x
+        }
+        fn is_continuous(&self) -> bool {
+            true
+        }
+    }
+
+    /// Every method overridden with a number of its own.
+    struct Overridden;
+    impl ReachingGuarantee<f64> for Overridden {
+        fn reaching_speed(&self, _: f64, _: f64) -> f64 {
+            1.0
+        }
+        fn is_continuous(&self) -> bool {
+            false
+        }
+        fn band(&self, _: f64, _: f64) -> Option<f64> {
+            Some(42.0)
+        }
+        fn decrease_rate(&self, _: f64, _: f64, _: f64) -> f64 {
+            7.0
+        }
+        fn reaching_time_bound(&self, _: f64, _: f64, _: f64, _: f64) -> Option<f64> {
+            Some(9.0)
+        }
+    }
+
+    #[test]
+    fn the_provided_claims_by_hand_and_through_a_reference() {
+        // g = 2x, δ = 1: b = 1/2, η(3) = 6 − 1, T(4 → 1) = ∫₁⁴ dx/(2x − 1) = ln(7)/2.
+        let by_ref = &Proportional;
+        for g in [&Proportional as &dyn ReachingGuarantee<f64>, &by_ref] {
+            assert!(close(g.band(2.0, 1.0).unwrap(), 0.5, 1e-15));
+            assert_eq!(g.decrease_rate(2.0, 1.0, 3.0), 5.0);
+            let t = g.reaching_time_bound(2.0, 4.0, 1.0, 1.0).unwrap();
+            assert!(close(t, 0.5 * 7.0_f64.ln(), 1e-9), "{t}");
+            assert_eq!(g.reaching_speed(2.0, 3.0), 6.0);
+            assert!(g.is_continuous());
+        }
+        // A reference forwards the overrides, not the provided derivations.
+        let g = &Overridden;
+        assert_eq!(ReachingGuarantee::band(&g, 1.0, 1.0), Some(42.0));
+        assert_eq!(ReachingGuarantee::decrease_rate(&g, 1.0, 1.0, 1.0), 7.0);
+        assert_eq!(
+            ReachingGuarantee::reaching_time_bound(&g, 1.0, 1.0, 1.0, 1.0),
+            Some(9.0)
+        );
+        assert_eq!(ReachingGuarantee::reaching_speed(&g, 1.0, 1.0), 1.0);
+        assert!(!ReachingGuarantee::is_continuous(&g));
+    }
+}
