@@ -150,3 +150,107 @@ fn the_perturbed_arms_span_every_parameter() {
             .all(|p| p.g == nominal.g && p.inertia == nominal.inertia)
     );
 }
+
+// ---------------------------------------------------------------------------------
+// The model checks by hand, on models written out entry by entry.
+// ---------------------------------------------------------------------------------
+
+/// M(q) = `m` + q₁³·e₁e₁ᵀ and C(q, q̇) = `c_scale`·½Ṁ (Ṁ = 3q₁²q̇₁·e₁e₁ᵀ): with c_scale = 1,
+/// Ṁ − 2C = 0 up to the central difference's error.
+struct HandModel<const N: usize> {
+    m: nalgebra::SMatrix<f64, N, N>,
+    c_scale: f64,
+}
+
+impl<const N: usize> slidemode::model::RobotModel<f64, N> for HandModel<N> {
+    fn mass_matrix(&self, q: &nalgebra::SVector<f64, N>) -> nalgebra::SMatrix<f64, N, N> {
+        let mut m = self.m;
+        m[(0, 0)] += q[0].powi(3);
+        m
+    }
+    fn coriolis_matrix(
+        &self,
+        q: &nalgebra::SVector<f64, N>,
+        qd: &nalgebra::SVector<f64, N>,
+    ) -> nalgebra::SMatrix<f64, N, N> {
+        let mut c = nalgebra::SMatrix::zeros();
+        c[(0, 0)] = self.c_scale * 0.5 * 3.0 * q[0] * q[0] * qd[0];
+        c
+    }
+    fn gravity(&self, _: &nalgebra::SVector<f64, N>) -> nalgebra::SVector<f64, N> {
+        nalgebra::SVector::zeros()
+    }
+}
+
+fn hand<const N: usize>(rows: [[f64; N]; N], c_scale: f64) -> HandModel<N> {
+    HandModel {
+        m: nalgebra::SMatrix::from_fn(|i, j| rows[i][j]),
+        c_scale,
+    }
+}
+
+/// Slacks: 1e-12·max|Mᵢⱼ| − max|M − Mᵀ| and the smallest Cholesky pivot dₖ = Mₖₖ −
+/// Σⱼ<ₖ Lₖⱼ² minus that tolerance. For [[4, 2, 2], [2, 5, 3], [2, 3, 3]]: L = [[2], [1, 2],
+/// [1, 1, 1]], pivots 4, 4, 1.
+#[test]
+fn mass_matrix_slacks_by_hand() {
+    let q = nalgebra::SVector::zeros();
+    let (symmetry, pivot) = mass_matrix_at(&hand([[4.0, 1.0], [1.0, 2.0]], 1.0), &q).unwrap();
+    assert!((symmetry - 4e-12).abs() < 1e-26, "{symmetry}");
+    // d₂ = 2 − (1/2)² = 1.75.
+    assert!((pivot - (1.75 - 4e-12)).abs() < 1e-15, "{pivot}");
+    let m3 = [[4.0, 2.0, 2.0], [2.0, 5.0, 3.0], [2.0, 3.0, 3.0]];
+    let (symmetry, pivot) = mass_matrix_at(&hand(m3, 1.0), &nalgebra::SVector::zeros()).unwrap();
+    assert!((symmetry - 5e-12).abs() < 1e-26, "{symmetry}");
+    assert!((pivot - (1.0 - 5e-12)).abs() < 1e-15, "{pivot}");
+}
+
+#[test]
+fn an_asymmetric_or_indefinite_mass_matrix_is_rejected_with_its_entries() {
+    use slidemode::verify::Relation;
+    let q = nalgebra::SVector::zeros();
+    // Asymmetry at rounding level passes; 1e-9 does not.
+    mass_matrix_at(&hand([[1.0, 0.5], [0.5 + 1e-13, 1.0]], 1.0), &q).unwrap();
+    let c = mass_matrix_at(&hand([[1.0, 0.5], [0.5 + 1e-9, 1.0]], 1.0), &q).unwrap_err();
+    assert_eq!(c.property, Property::MassMatrixSymmetric, "{c}");
+    assert!((c.measured.1 - 1e-9).abs() < 1e-15, "{c}");
+    assert_eq!((c.relation, c.bound), (Relation::AtMost, 1e-12), "{c}");
+    assert_eq!(
+        c.input("M (row-major)"),
+        Some(&vec![1.0, 0.5, 0.5 + 1e-9, 1.0].into())
+    );
+    // Pivot 1 − 2² = −3 (scale 2).
+    let c = mass_matrix_at(&hand([[1.0, 2.0], [2.0, 1.0]], 1.0), &q).unwrap_err();
+    assert_eq!(c.property, Property::MassMatrixPositiveDefinite, "{c}");
+    assert_eq!(c.measured.1, -3.0, "{c}");
+    assert_eq!((c.relation, c.bound), (Relation::Above, 2e-12), "{c}");
+    // Positive but below 1e-12·max|Mᵢⱼ|: numerically singular.
+    let c = mass_matrix_at(&hand([[1.0, 0.0], [0.0, 1e-13]], 1.0), &q).unwrap_err();
+    assert_eq!(c.property, Property::MassMatrixPositiveDefinite, "{c}");
+    assert_eq!(c.measured.1, 1e-13, "{c}");
+}
+
+/// With C = ½Ṁ the skew check passes with slack ≈ its tolerance 1e-6·(1 + max|Ṁ| +
+/// 2·max|C|) = 1e-6·(1 + 2·3q₁²q̇₁) at q₁ = 1, q̇₁ = 3 (Ṁ₁₁ = 9); with C = 0, A = Ṁ and
+/// max|A + Aᵀ| = 18 and q̇ᵀ(Ṁ − 2C)q̇ = 9·3² = 81.
+#[test]
+fn skew_symmetry_by_hand() {
+    use slidemode::verify::Relation;
+    let (q, qd) = (
+        nalgebra::SVector::from([1.0, 0.0]),
+        nalgebra::SVector::from([3.0, -1.0]),
+    );
+    let rows = [[2.0, 0.0], [0.0, 1.0]];
+    let slack = skew_symmetry_at(&hand(rows, 1.0), &q, &qd).unwrap();
+    let tol = 1e-6 * (1.0 + 9.0 + 9.0);
+    assert!((slack - tol).abs() < 1e-8, "{slack} vs {tol}");
+    let c = skew_symmetry_at(&hand(rows, 0.0), &q, &qd).unwrap_err();
+    assert_eq!(c.property, Property::SkewSymmetry, "{c}");
+    assert!((c.measured.1 - 18.0).abs() < 1e-6, "{c}");
+    assert_eq!(c.relation, Relation::AtMost);
+    assert!((c.bound - 1e-6 * (1.0 + 9.0)).abs() < 1e-12, "{c}");
+    let Some(slidemode::verify::Value::Scalar(power)) = c.input("q̇ᵀ(Ṁ − 2C)q̇") else {
+        panic!("{c}")
+    };
+    assert!((power - 81.0).abs() < 1e-6, "{c}");
+}
