@@ -161,3 +161,164 @@ pub fn two_link_params(
         ..nominal
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::strategy::ValueTree;
+    use proptest::test_runner::TestRunner;
+
+    fn draws<S: Strategy>(strategy: S, n: usize) -> std::vec::Vec<S::Value> {
+        let mut runner = TestRunner::deterministic();
+        (0..n)
+            .map(|_| strategy.new_tree(&mut runner).unwrap().current())
+            .collect()
+    }
+
+    fn share(values: &[f64], pred: impl Fn(f64) -> bool) -> f64 {
+        values.iter().filter(|&&x| pred(x)).count() as f64 / values.len() as f64
+    }
+
+    /// Every value in [lo, hi], both ends approached within 5 % of the width.
+    fn spans(name: &str, values: &[f64], lo: f64, hi: f64) {
+        let min = values.iter().copied().fold(f64::INFINITY, f64::min);
+        let max = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        assert!(
+            min >= lo && max <= hi,
+            "{name}: [{min}, {max}] outside [{lo}, {hi}]"
+        );
+        let near = 0.05 * (hi - lo);
+        assert!(
+            min < lo + near && max > hi - near,
+            "{name}: only [{min}, {max}]"
+        );
+    }
+
+    #[test]
+    fn magnitudes_are_log_uniform_with_both_ends_drawn() {
+        let m = draws(magnitude(1e-3, 1e3), 4000);
+        assert!(m.iter().all(|&x| (1e-3..=1e3).contains(&x)));
+        // One in eight each: the ends themselves.
+        for end in [1e-3, 1e3] {
+            let p = share(&m, |x| x == end);
+            assert!((p - 0.125).abs() < 0.03, "{end}: {p}");
+        }
+        // Log-uniform in between: as many below 1 as above, a sixth per decade.
+        let inner: std::vec::Vec<f64> = m.into_iter().filter(|&x| x > 1e-3 && x < 1e3).collect();
+        assert!((share(&inner, |x| x < 1.0) - 0.5).abs() < 0.05);
+        assert!((share(&inner, |x| x > 100.0) - 1.0 / 6.0).abs() < 0.04);
+        assert!(draws(magnitude(2.0, 2.0), 20).iter().all(|&x| x == 2.0));
+    }
+
+    #[test]
+    fn sliding_values_take_both_signs_and_stay_outside_or_above_their_level() {
+        let s = draws(sliding_value(1e-2, 10.0), 2000);
+        assert!(s.iter().all(|x| (1e-2..=10.0).contains(&x.abs())));
+        assert!((share(&s, |x| x < 0.0) - 0.5).abs() < 0.05);
+        let outside: std::vec::Vec<f64> = draws(sliding_vector_outside::<2>(0.5, 10.0), 1000)
+            .iter()
+            .flat_map(|v| v.iter().copied().collect::<std::vec::Vec<_>>())
+            .collect();
+        assert!(outside.iter().all(|x| x.abs() > 0.5 && x.abs() <= 10.0));
+        assert!(outside.iter().any(|&x| x < 0.0) && outside.iter().any(|&x| x > 0.0));
+        assert!(outside.iter().any(|x| x.abs() == 0.5 * (1.0 + 1e-12)));
+        let above: std::vec::Vec<f64> = draws(sliding_vector_above::<2>(0.5, 10.0), 1000)
+            .iter()
+            .flat_map(|v| v.iter().copied().collect::<std::vec::Vec<_>>())
+            .collect();
+        assert!(above.iter().all(|&x| x > 0.5 && x <= 10.0));
+        // No band or level: from 1e-9.
+        for v in [
+            draws(sliding_vector_outside::<1>(0.0, 1.0), 400),
+            draws(sliding_vector_above::<1>(0.0, 1.0), 400),
+        ] {
+            let x: std::vec::Vec<f64> = v.iter().map(|v| v[0].abs()).collect();
+            assert!(x.iter().all(|&x| (1e-9..=1.0).contains(&x)));
+            assert!(x.contains(&1e-9));
+        }
+    }
+
+    #[test]
+    fn alignments_and_bounded_vectors_draw_the_worst_cases() {
+        let a = draws(alignment(), 4000);
+        assert!(a.iter().all(|x| (-1.0..=1.0).contains(x)));
+        for end in [-1.0, 1.0] {
+            let p = share(&a, |x| x == end);
+            assert!((p - 0.25).abs() < 0.03, "{end}: {p}");
+        }
+        let d: std::vec::Vec<f64> = draws(bounded_vector::<3>(3.0), 500)
+            .iter()
+            .flat_map(|v| v.iter().copied().collect::<std::vec::Vec<_>>())
+            .collect();
+        spans("d", &d, -3.0, 3.0);
+        assert!(d.contains(&3.0) && d.contains(&-3.0));
+    }
+
+    #[test]
+    fn disturbance_signals_draw_every_kind_in_range() {
+        let signals = draws(disturbance_signal((0.5, 2.0)), 2000);
+        let (mut adversarial, mut constant, mut omegas, mut phases) = (0, 0, vec![], vec![]);
+        for s in &signals {
+            match *s {
+                DisturbanceSignal::Adversarial => adversarial += 1,
+                DisturbanceSignal::Constant(a) => {
+                    assert!((-1.0..=1.0).contains(&a));
+                    constant += 1;
+                }
+                DisturbanceSignal::Sinusoid {
+                    amplitude,
+                    omega,
+                    phase,
+                } => {
+                    assert!((-1.0..=1.0).contains(&amplitude));
+                    omegas.push(omega);
+                    phases.push(phase);
+                }
+            }
+        }
+        let n = signals.len() as f64;
+        assert!((f64::from(adversarial) / n - 0.5).abs() < 0.05);
+        assert!((f64::from(constant) / n - 0.25).abs() < 0.05);
+        spans("ω", &omegas, 0.5, 2.0);
+        spans("φ", &phases, 0.0, core::f64::consts::TAU);
+    }
+
+    #[test]
+    fn errors_states_and_model_errors_span_their_ranges() {
+        let errors = draws(tracking_error::<2>(2.0), 500);
+        let e1: std::vec::Vec<f64> = errors.iter().flat_map(|e| [e.e1[0], e.e1[1]]).collect();
+        let e2: std::vec::Vec<f64> = errors.iter().flat_map(|e| [e.e2[0], e.e2[1]]).collect();
+        spans("e1", &e1, -2.0, 2.0);
+        spans("e2", &e2, -2.0, 2.0);
+        let states = draws(joint_state::<2>(3.0, 5.0), 500);
+        let q: std::vec::Vec<f64> = states.iter().flat_map(|x| [x.q[0], x.q[1]]).collect();
+        let qd: std::vec::Vec<f64> = states.iter().flat_map(|x| [x.qd[0], x.qd[1]]).collect();
+        spans("q", &q, -3.0, 3.0);
+        spans("q̇", &qd, -5.0, 5.0);
+        let alphas = draws(model_uncertainty(0.3), 500);
+        spans(
+            "α_M",
+            &alphas.iter().map(|a| a.mass).collect::<std::vec::Vec<_>>(),
+            -0.3,
+            0.3,
+        );
+        spans(
+            "α_C",
+            &alphas
+                .iter()
+                .map(|a| a.coriolis)
+                .collect::<std::vec::Vec<_>>(),
+            -0.3,
+            0.3,
+        );
+        spans(
+            "α_G",
+            &alphas
+                .iter()
+                .map(|a| a.gravity)
+                .collect::<std::vec::Vec<_>>(),
+            -0.3,
+            0.3,
+        );
+    }
+}
