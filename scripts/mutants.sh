@@ -5,7 +5,8 @@
 #   scripts/mutants.sh list                  # the groups, their files and mutant counts
 #   scripts/mutants.sh run GROUP [K N]       # one group (or its shard K of N: a job-array task);
 #                                            # MUTANTS_PENDING=1: only its mutants that have no
-#                                            # verdict yet (here or in the committed records)
+#                                            # verdict yet (here or in the committed records);
+#                                            # MUTANTS_FILES="a.rs b.rs": only those files
 #   scripts/mutants.sh recheck GROUP [scoped]  # re-test that group's survivors against the
 #                                            # whole `cargo test --all-features` (or, with
 #                                            # `scoped`, the group's tests again: after
@@ -53,10 +54,11 @@ EOF
 
 field() { groups | awk -F'|' -v g="$1" -v k="$2" '$1 == g { print $k }'; }
 
-# -f arguments for a group.
+# -f arguments for a group (MUTANTS_FILES: only these of its files, e.g. to give a second
+# machine the end of a long group while the first works from its start).
 file_args() {
     local f
-    for f in $(field "$1" 2); do printf -- '-f\n%s\n' "$f"; done
+    for f in ${MUTANTS_FILES:-$(field "$1" 2)}; do printf -- '-f\n%s\n' "$f"; done
 }
 
 # --cargo-arg arguments naming the group's test targets (the cli group needs its feature).
@@ -77,8 +79,13 @@ command -v cargo-mutants >/dev/null || cargo install cargo-mutants --locked
 run_group() {
     local g=$1 out="mutants.out/$1" shard=()
     need_group "$g"
+    if [ -n "${MUTANTS_FILES:-}" ]; then
+        local first=${MUTANTS_FILES%% *}
+        first=${first##*/}
+        out="$out-${first%.rs}"
+    fi
     if [ $# -ge 3 ]; then
-        out="mutants.out/$1-$2-of-$3"
+        out="$out-$2-of-$3"
         shard=(--shard "$2/$3")
     fi
     local files targets pending=()
@@ -154,7 +161,7 @@ all)
     records summary
     ;;
 *)
-    sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'
     exit 2
     ;;
 esac
