@@ -666,3 +666,157 @@ fn a_sinusoidal_drive_is_applied_with_its_frequency_and_phase() {
     assert!((t - 4.01).abs() < 1e-9, "{c}");
     assert_eq!(c.input("ω"), Some(&vec![1e-9].into()));
 }
+
+// ---------------------------------------------------------------------------------
+// check_plestan_case by hand: the claim is plestan() (K̄ = 10, ε = 0.05, μ = 0.2), h =
+// 2e-4 s (PlestanCheckConfig::default()), δ = 1, K(0) = k0_ratio·δ.
+// ---------------------------------------------------------------------------------
+
+/// A one-joint adaptation with K̇ = rate(K, s) and the gain handed out = handed_out(K).
+#[derive(Clone, Copy)]
+struct HandPlestan {
+    rate: fn(f64, f64) -> f64,
+    handed_out: fn(f64) -> f64,
+}
+
+impl AdaptationLaw<f64, 1> for HandPlestan {
+    type State = SVector<f64, 1>;
+    fn initial_state(&self) -> SVector<f64, 1> {
+        SVector::from([1.0])
+    }
+    fn gain(&self, k: &SVector<f64, 1>) -> SVector<f64, 1> {
+        k.map(self.handed_out)
+    }
+    fn state_rate(
+        &self,
+        k: &SVector<f64, 1>,
+        s: &SVector<f64, 1>,
+        _: &SVector<f64, 1>,
+    ) -> SVector<f64, 1> {
+        SVector::from([(self.rate)(k[0], s[0])])
+    }
+}
+
+fn plestan_case(
+    s0: f64,
+    k0_ratio: f64,
+    amplitude: f64,
+    omega: f64,
+    phase: f64,
+) -> slidemode::verify::PlestanCase {
+    slidemode::verify::PlestanCase {
+        s0,
+        k0_ratio,
+        delta: 1.0,
+        amplitude,
+        omega,
+        phase,
+    }
+}
+
+fn check_hand_plestan(
+    law: HandPlestan,
+    case: &slidemode::verify::PlestanCase,
+) -> (
+    Result<(), slidemode::verify::Counterexample>,
+    slidemode::verify::Report,
+) {
+    let mut report = slidemode::verify::Report::default();
+    let config = PlestanCheckConfig::default();
+    let result =
+        slidemode::verify::check_plestan_case(&law, &plestan(), &config, case, &mut report);
+    (result, report)
+}
+
+/// hi = max(k0, δ + (K̄s0² + (k0 − δ)²)^{1/2}, δ + (K̄ε² + (δ − min(k0, μ))²)^{1/2}) and the
+/// upper tolerance 1e-6·hi + K̄·max(|s0|, ε)·h; from s0 = 0.01, k0 = 2: hi = 1 + √1.001.
+fn plestan_hi(s0: f64, k0: f64) -> (f64, f64) {
+    let hi = k0
+        .max(1.0 + (10.0 * s0 * s0 + (k0 - 1.0) * (k0 - 1.0)).sqrt())
+        .max(1.0 + (10.0 * 0.05 * 0.05 + (1.0 - k0.min(0.2)).powi(2)).sqrt());
+    (hi, 1e-6 * hi + 10.0 * s0.abs().max(0.05) * 2e-4)
+}
+
+/// A frozen gain K = 2 stays inside: the tightest point is the upper end, hi + tol − 2.
+#[test]
+fn the_plestan_slack_by_hand() {
+    let frozen = HandPlestan {
+        rate: |_, _| 0.0,
+        handed_out: |k| k,
+    };
+    let (result, report) = check_hand_plestan(frozen, &plestan_case(0.01, 2.0, 0.0, 0.0, 0.0));
+    result.unwrap();
+    let (hi, tol) = plestan_hi(0.01, 2.0);
+    assert!((hi - (1.0 + 1.001_f64.sqrt())).abs() < 1e-15);
+    let slack = report.tally(Property::GainBounded).unwrap().min_slack;
+    assert!((slack - (hi + tol - 2.0)).abs() < 1e-15, "{slack}");
+}
+
+/// K̇ = +1 from 2 passes hi + tol ≈ 2.000602 at the 4th step (2.0008, t = 8e-4 s); K̇ = −1
+/// from 0.3 passes min(K(0), μ) − 1e-9 = 0.2 − 1e-9 at the 501st (0.1998, t = 0.1002 s).
+#[test]
+fn a_plestan_gain_leaving_either_end_is_rejected_where_and_when_it_leaves() {
+    let rising = HandPlestan {
+        rate: |_, _| 1.0,
+        handed_out: |k| k,
+    };
+    let c = check_hand_plestan(rising, &plestan_case(0.01, 2.0, 0.5, 0.0, 0.0))
+        .0
+        .unwrap_err();
+    assert_eq!(c.property, Property::GainBounded, "{c}");
+    assert!((c.measured.1 - 2.0008).abs() < 1e-12, "{c}");
+    assert_eq!(
+        (c.relation, c.bound),
+        (Relation::AtMost, plestan_hi(0.01, 2.0).0),
+        "{c}"
+    );
+    assert!(
+        matches!(c.input("t"), Some(slidemode::verify::Value::Scalar(t)) if (t - 8e-4).abs() < 1e-15),
+        "{c}"
+    );
+    assert_eq!(c.input("K(0)"), Some(&2.0.into()));
+    assert_eq!(c.input("F̃ amplitude"), Some(&0.5.into()));
+    let falling = HandPlestan {
+        rate: |_, _| -1.0,
+        handed_out: |k| k,
+    };
+    let c = check_hand_plestan(falling, &plestan_case(0.01, 0.3, 0.0, 0.0, 0.0))
+        .0
+        .unwrap_err();
+    assert!((c.measured.1 - 0.1998).abs() < 1e-12, "{c}");
+    assert_eq!((c.relation, c.bound), (Relation::AtLeast, 0.2), "{c}");
+    assert!(
+        matches!(c.input("t"), Some(slidemode::verify::Value::Scalar(t)) if (t - 0.1002).abs() < 1e-12),
+        "{c}"
+    );
+}
+
+/// The gain handed out is 0, so ṡ = F̃(t) = a·δ (constant, or sin(ωt + φ) with ω = 1e-9,
+/// φ = π/2: the same to 1e-17), and K̇ = s: K(t) = k0 + s0·t + aδt²/2, a polynomial RK4
+/// integrates exactly. From s0 = 0.01, k0 = 2, a = 1 it passes hi + tol at the first step
+/// n with 0.01·t + t²/2 > hi + tol − 2, t = n·h.
+#[test]
+fn the_plestan_disturbance_drives_s_as_configured() {
+    let integrating = HandPlestan {
+        rate: |_, s| s,
+        handed_out: |_| 0.0,
+    };
+    let (hi, tol) = plestan_hi(0.01, 2.0);
+    let k = |t: f64| 2.0 + 0.01 * t + 0.5 * t * t;
+    let n = (0..).find(|&n| k(f64::from(n) * 2e-4) > hi + tol).unwrap();
+    for case in [
+        plestan_case(0.01, 2.0, 1.0, 0.0, 0.0),
+        plestan_case(0.01, 2.0, 1.0, 1e-9, core::f64::consts::FRAC_PI_2),
+    ] {
+        let c = check_hand_plestan(integrating, &case).0.unwrap_err();
+        assert_eq!(c.relation, Relation::AtMost, "{c}");
+        let Some(slidemode::verify::Value::Scalar(t)) = c.input("t") else {
+            panic!("{c}")
+        };
+        assert!(
+            (t - f64::from(n) * 2e-4).abs() < 1e-12,
+            "{c}\nexpected step {n}"
+        );
+        assert!((c.measured.1 - k(*t)).abs() < 1e-9, "{c}");
+    }
+}

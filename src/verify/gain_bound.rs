@@ -368,7 +368,6 @@ where
     A: AdaptationLaw<f64, 1, State = SVector<f64, 1>> + ?Sized,
 {
     config.validate()?;
-    let p = *claim.params();
     let strategy = (
         strategies::magnitude(config.sliding.0, config.sliding.1),
         prop_oneof![Just(1.0), Just(-1.0)],
@@ -389,60 +388,78 @@ where
             },
         );
     run_cases(config.cases, config.seed, &strategy, |case, report| {
-        let k0 = case.k0_ratio * case.delta;
-        let h = config.step;
-        let Some(hi) = claim.gain_bound(k0, case.s0, case.delta) else {
-            report.declare(Property::GainBounded);
-            return Ok(());
-        };
-        let lo = k0.min(p.mu);
-        let f_tilde = |t: f64| {
-            let a = case.amplitude * case.delta;
-            if case.omega == 0.0 {
-                a
-            } else {
-                a * (case.omega * t + case.phase).sin()
-            }
-        };
-        let rhs = |t: f64, y: &nalgebra::Vector2<f64>| {
-            let s = SVector::<f64, 1>::new(y[0]);
-            let k = SVector::<f64, 1>::new(y[1]);
-            let g = adaptation.gain(&k)[0];
-            let kd = adaptation.state_rate(&k, &s, &SVector::<f64, 1>::new(sign(y[0])))[0];
-            nalgebra::Vector2::new(-g * sign(y[0]) + f_tilde(t), kd)
-        };
-        let mut y = nalgebra::Vector2::new(case.s0, k0);
-        let steps = (config.horizon / h).ceil() as u64;
-        let mut t = 0.0;
-        let s_max = case.s0.abs().max(p.epsilon);
-        let tol_hi = 1e-6 * hi + p.k_bar * s_max * h;
-        for _ in 0..steps {
-            let k = y[1];
-            report.record(Property::GainBounded, (hi + tol_hi - k).min(k - lo + 1e-9));
-            if !(k <= hi + tol_hi) || !(k >= lo - 1e-9) {
-                let (relation, bound) = if k > hi {
-                    (Relation::AtMost, hi)
-                } else {
-                    (Relation::AtLeast, lo)
-                };
-                return Err(Counterexample::new(
-                    Property::GainBounded,
-                    ("K(t)", k),
-                    relation,
-                    bound,
-                    "Plestan's bound: min(K(0), μ) ≤ K ≤ gain_bound(K(0), s0, δ)",
-                )
-                .with("s0", case.s0)
-                .with("K(0)", k0)
-                .with("δ", case.delta)
-                .with("F̃ amplitude", case.amplitude * case.delta)
-                .with("ω", case.omega)
-                .with("t", t)
-                .with("s(t)", y[0]));
-            }
-            y = rk4(rhs, t, &y, h, &rhs(t, &y));
-            t += h;
-        }
-        Ok(())
+        check_plestan_case(adaptation, claim, config, case, report)
     })
+}
+
+/// [`check_plestan_gain`] on one case: the RK4 run of ṡ = −K sgn(s) + F̃(t), K̇ = the
+/// adaptation's rate, from s(0) = s0 and K(0) = k0_ratio·δ, with step `config.step` over
+/// `config.horizon`; at every step min(K(0), μ) − 1e-9 ≤ K ≤ hi + 1e-6·hi + K̄·max(|s0|,
+/// ε)·h, hi = [`PlestanAdaptiveGain::gain_bound`]. For use inside a user's own `proptest!`.
+pub fn check_plestan_case<A>(
+    adaptation: &A,
+    claim: &PlestanAdaptiveGain<f64>,
+    config: &PlestanCheckConfig,
+    case: &PlestanCase,
+    report: &mut Report,
+) -> Result<(), Counterexample>
+where
+    A: AdaptationLaw<f64, 1, State = SVector<f64, 1>> + ?Sized,
+{
+    let p = *claim.params();
+    let k0 = case.k0_ratio * case.delta;
+    let h = config.step;
+    let Some(hi) = claim.gain_bound(k0, case.s0, case.delta) else {
+        report.declare(Property::GainBounded);
+        return Ok(());
+    };
+    let lo = k0.min(p.mu);
+    let f_tilde = |t: f64| {
+        let a = case.amplitude * case.delta;
+        if case.omega == 0.0 {
+            a
+        } else {
+            a * (case.omega * t + case.phase).sin()
+        }
+    };
+    let rhs = |t: f64, y: &nalgebra::Vector2<f64>| {
+        let s = SVector::<f64, 1>::new(y[0]);
+        let k = SVector::<f64, 1>::new(y[1]);
+        let g = adaptation.gain(&k)[0];
+        let kd = adaptation.state_rate(&k, &s, &SVector::<f64, 1>::new(sign(y[0])))[0];
+        nalgebra::Vector2::new(-g * sign(y[0]) + f_tilde(t), kd)
+    };
+    let mut y = nalgebra::Vector2::new(case.s0, k0);
+    let steps = (config.horizon / h).ceil() as u64;
+    let mut t = 0.0;
+    let s_max = case.s0.abs().max(p.epsilon);
+    let tol_hi = 1e-6 * hi + p.k_bar * s_max * h;
+    for _ in 0..steps {
+        let k = y[1];
+        report.record(Property::GainBounded, (hi + tol_hi - k).min(k - lo + 1e-9));
+        if !(k <= hi + tol_hi) || !(k >= lo - 1e-9) {
+            let (relation, bound) = if k > hi {
+                (Relation::AtMost, hi)
+            } else {
+                (Relation::AtLeast, lo)
+            };
+            return Err(Counterexample::new(
+                Property::GainBounded,
+                ("K(t)", k),
+                relation,
+                bound,
+                "Plestan's bound: min(K(0), μ) ≤ K ≤ gain_bound(K(0), s0, δ)",
+            )
+            .with("s0", case.s0)
+            .with("K(0)", k0)
+            .with("δ", case.delta)
+            .with("F̃ amplitude", case.amplitude * case.delta)
+            .with("ω", case.omega)
+            .with("t", t)
+            .with("s(t)", y[0]));
+        }
+        y = rk4(rhs, t, &y, h, &rhs(t, &y));
+        t += h;
+    }
+    Ok(())
 }

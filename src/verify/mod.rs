@@ -75,7 +75,8 @@ pub use closed_loop::{
 pub use counterexample::{Counterexample, Property, PropertyTally, Relation, Report, Value};
 pub use gain_bound::{
     GainIntervalCase, GainIntervalCheckConfig, GainIntervalGuarantee, PlestanCase,
-    PlestanCheckConfig, check_gain_interval, check_gain_interval_case, check_plestan_gain,
+    PlestanCheckConfig, check_gain_interval, check_gain_interval_case, check_plestan_case,
+    check_plestan_gain,
 };
 pub use guarantee::{
     ReachingGuarantee, integrated_reaching_time, lemma1_settling_time, monotone_band,
