@@ -48,7 +48,10 @@ dynamics|src/dynamics/*.rs|lib dynamics_alloc dynamics_dh dynamics_errors dynami
 core|src/sim/*.rs src/controller/*.rs src/state.rs src/model.rs src/error.rs src/reference.rs src/context.rs src/scalar.rs|lib integrators integrator_suite alloc_sim component_state bad_inputs validation boundaries verify_paper observer laws paper_example nonideal
 plants|src/plants/*.rs src/sensors/*.rs|lib nonideal alloc_nonideal verify_plant verify_saturation link_uncertainty dynamics_two_link verify_paper observer
 scenario|src/metrics/*.rs src/scenario/*.rs|lib scenario paper_example boundaries verify_paper
-cli|src/bin/slidemode/*.rs src/bin/slidemode/../../../examples/paper/*.rs|paper_example cli_run cli_sweep cli_errors cli_models cli_outputs merge_boxes dynamics_tool fuzz_regressions
+cli-dynamics|src/bin/slidemode/dynamics_cmd.rs src/bin/slidemode/states.rs|dynamics_tool cli_outputs fuzz_regressions
+cli-merge|src/bin/slidemode/merge.rs src/bin/slidemode/plot.rs|merge_boxes cli_sweep cli_outputs
+paper|src/bin/slidemode/../../../examples/paper/*.rs|paper_example cli_run cli_outputs
+cli|src/bin/slidemode/main.rs src/bin/slidemode/rng.rs src/bin/slidemode/run_cmd.rs src/bin/slidemode/scenario.rs src/bin/slidemode/source.rs src/bin/slidemode/sweep.rs|cli_run cli_sweep cli_errors cli_models cli_outputs fuzz_regressions
 EOF
 }
 
@@ -61,10 +64,10 @@ file_args() {
     for f in ${MUTANTS_FILES:-$(field "$1" 2)}; do printf -- '-f\n%s\n' "$f"; done
 }
 
-# --cargo-arg arguments naming the group's test targets (the cli group needs its feature).
+# --cargo-arg arguments naming the group's test targets (the command-line groups need their feature).
 target_args() {
     local t
-    [ "$1" = cli ] && printf -- '--cargo-arg=--features=cli\n'
+    case "$1" in cli | cli-* | paper) printf -- '--cargo-arg=--features=cli\n' ;; esac
     for t in $(field "$1" 3); do
         if [ "$t" = lib ]; then printf -- '--cargo-arg=--lib\n'; else printf -- '--cargo-arg=--test=%s\n' "$t"; fi
     done
