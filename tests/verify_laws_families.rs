@@ -820,3 +820,36 @@ fn the_plestan_disturbance_drives_s_as_configured() {
         assert!((c.measured.1 - k(*t)).abs() < 1e-9, "{c}");
     }
 }
+
+/// The state may cross an end by the largest step taken *from inside*, not by a step
+/// taken outside. K̇ = 0.25 below 10, 0 at 10 (the pointwise check sees an inward rate),
+/// 0.25 again just outside and −15000 from 10.0015: from K(0) = 9.9995 the first step
+/// (from inside, 0.00125) crosses to 10.00075, allowed; the second, from outside, has
+/// RK4 stages 0.25, 0.25, 0.25, −15000 and lands at 10.00075 + h/6·(1.25 − 15000) ≈ −2.498:
+/// 2.5 below the lower end, far more than 0.00125 — a counterexample at t = 2h = 0.01 s.
+#[test]
+fn a_step_taken_outside_does_not_widen_the_allowed_overshoot() {
+    let law = HandGain {
+        rate: |k, _| {
+            if k == 10.0 {
+                0.0
+            } else if k >= 10.0015 {
+                -15000.0
+            } else {
+                0.25
+            }
+        },
+        handed_out: |k| k.clamp(0.0, 10.0),
+    };
+    let c = check_hand_gain(law, &gain_case(9.9995, 1.0, 0.0, 0.0))
+        .0
+        .unwrap_err();
+    assert_eq!(c.measured.0, "Kᵢ(t)", "{c}");
+    let expected = 9.9995 + 0.00125 + 0.005 / 6.0 * (1.25 - 15000.0);
+    assert!((c.measured.1 - expected).abs() < 1e-9, "{c}");
+    assert_eq!((c.relation, c.bound), (Relation::AtLeast, 0.0), "{c}");
+    let Some(slidemode::verify::Value::Scalar(t)) = c.input("t") else {
+        panic!("{c}")
+    };
+    assert!((t - 0.01).abs() < 1e-12, "{c}");
+}
