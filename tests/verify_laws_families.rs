@@ -853,3 +853,19 @@ fn a_step_taken_outside_does_not_widen_the_allowed_overshoot() {
     };
     assert!((t - 0.01).abs() < 1e-12, "{c}");
 }
+
+/// A case that starts on the surface without disturbance stays there (sgn 0 = 0: ṡ = 0,
+/// K̇ = K̄·0 = 0): Plestan's own law passes with K = K(0) = 2 throughout, the slack that of
+/// the upper end, hi + tol − 2 with hi = max(2, 1 + √(0 + 1), ·) = 2.
+#[test]
+fn a_plestan_case_on_the_surface_stays_there() {
+    let mut report = slidemode::verify::Report::default();
+    let config = PlestanCheckConfig::default();
+    let case = plestan_case(0.0, 2.0, 0.0, 0.0, 0.0);
+    slidemode::verify::check_plestan_case(&plestan(), &plestan(), &config, &case, &mut report)
+        .unwrap();
+    let (hi, tol) = plestan_hi(0.0, 2.0);
+    assert_eq!(hi, 2.0);
+    let slack = report.tally(Property::GainBounded).unwrap().min_slack;
+    assert!((slack - tol).abs() < 1e-15, "{slack} vs {tol}");
+}
