@@ -869,3 +869,31 @@ fn a_plestan_case_on_the_surface_stays_there() {
     let slack = report.tally(Property::GainBounded).unwrap().min_slack;
     assert!((slack - tol).abs() < 1e-15, "{slack} vs {tol}");
 }
+
+/// A frozen gain K = 0.3 near the floor min(K(0), μ) = 0.2: the lower end is the tightest,
+/// slack K − 0.2 + 1e-9. With δ = 2 and a = 0.5 a rising gain's counterexample names
+/// δ and the amplitude a·δ = 1.
+#[test]
+fn the_plestan_floor_slack_and_the_counterexample_inputs() {
+    let frozen = HandPlestan {
+        rate: |_, _| 0.0,
+        handed_out: |k| k,
+    };
+    let (result, report) = check_hand_plestan(frozen, &plestan_case(0.01, 0.3, 0.0, 0.0, 0.0));
+    result.unwrap();
+    let slack = report.tally(Property::GainBounded).unwrap().min_slack;
+    assert!((slack - (0.1 + 1e-9)).abs() < 1e-13, "{slack}");
+    let rising = HandPlestan {
+        rate: |_, _| 1.0,
+        handed_out: |k| k,
+    };
+    let case = slidemode::verify::PlestanCase {
+        delta: 2.0,
+        ..plestan_case(0.01, 1.0, 0.5, 0.0, 0.0)
+    };
+    let c = check_hand_plestan(rising, &case).0.unwrap_err();
+    assert_eq!(c.relation, Relation::AtMost, "{c}");
+    assert_eq!(c.input("δ"), Some(&2.0.into()));
+    assert_eq!(c.input("K(0)"), Some(&2.0.into()));
+    assert_eq!(c.input("F̃ amplitude"), Some(&1.0.into()));
+}
