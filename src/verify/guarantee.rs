@@ -93,15 +93,8 @@ impl<T: Real, G: ReachingGuarantee<T> + ?Sized> ReachingGuarantee<T> for &G {
 /// bisection; `None` when g(x) ≤ δ up to x = 2²⁰⁰.
 pub fn monotone_band<T: Real>(g: impl Fn(T) -> T, delta: T) -> Option<T> {
     let two = lit::<T>(2.0);
-    let mut hi = T::one();
-    let mut n = 0;
-    while !(g(hi) > delta) {
-        hi *= two;
-        n += 1;
-        if n > 200 {
-            return None;
-        }
-    }
+    // The first of 1, 2, 4, …, 2²⁰⁰ where g exceeds δ.
+    let mut hi = (0..=200).map(|n| two.powi(n)).find(|&x| g(x) > delta)?;
     // Walk down until g ≤ δ; if g > δ all the way to a tiny x, the band is 0.
     let floor = hi * T::default_epsilon() * T::default_epsilon();
     let mut lo = hi;
@@ -200,8 +193,9 @@ mod tests {
 
     #[test]
     fn the_band_of_a_monotone_speed_by_hand() {
-        // g(x) = x crosses δ at δ, above and below 1 (the bracketing walks up or down).
-        for delta in [3.0, 0.3, 1e-7] {
+        // g(x) = x crosses δ at δ, above and below 1 (the bracketing walks up or down; it
+        // walks down to 1e-20 and below: only under hi·ε² is the band 0).
+        for delta in [3.0, 0.3, 1e-7, 1e-20] {
             let b = monotone_band(|x: f64| x, delta).unwrap();
             assert!(close(b, delta, 1e-15) && b > delta, "{delta}: {b}");
         }
