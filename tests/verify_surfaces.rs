@@ -396,3 +396,108 @@ fn invalid_configurations_are_errors() {
         }
     }
 }
+
+// ---------------------------------------------------------------------------------
+// check_surface_case by hand: the linear surface s = e2 + c·e1 (c = 2, Γ = 1, ψ = c·e2)
+// at e1 = 0.5, e2 = 3, ë1 = 4, with a claimed sliding velocity off by `dv` and a ψ off
+// by `dpsi` (Γ⁻¹ψ kept consistent).
+// ---------------------------------------------------------------------------------
+
+struct Off {
+    inner: LinearSurface<f64, 1>,
+    dv: f64,
+    dpsi: f64,
+}
+
+impl SlidingSurface<f64, 1> for Off {
+    type State = ();
+    fn evaluate(&self, s: &(), ctx: &Context<f64, 1>) -> SurfaceValue<f64, 1> {
+        let mut value = self.inner.evaluate(s, ctx);
+        value.psi[0] += self.dpsi;
+        value.psi_over_gamma[0] += self.dpsi;
+        value
+    }
+}
+
+impl SurfaceGuarantee<1> for Off {
+    fn sliding_velocity(&self, joint: usize, e1: f64, zeta: f64) -> f64 {
+        self.inner.sliding_velocity(joint, e1, zeta) + self.dv
+    }
+    fn origin_time(&self, _: usize, _: f64) -> Option<f64> {
+        None
+    }
+}
+
+fn check_off(
+    dv: f64,
+    dpsi: f64,
+) -> (
+    Result<(), slidemode::verify::Counterexample>,
+    slidemode::verify::Report,
+) {
+    let surface = Off {
+        inner: LinearSurface::uniform(2.0).unwrap(),
+        dv,
+        dpsi,
+    };
+    let case = slidemode::verify::SurfaceCase {
+        joint: 0,
+        e1: nalgebra::SVector::from([0.5]),
+        e2: nalgebra::SVector::from([3.0]),
+        zeta: nalgebra::SVector::zeros(),
+        acceleration: nalgebra::SVector::from([4.0]),
+    };
+    let mut report = slidemode::verify::Report::default();
+    let result = slidemode::verify::check_surface_case(&surface, &config(), &case, &mut report);
+    (result, report)
+}
+
+/// On s = 0 the claimed e2 = v = −c·e1 + dv leaves s = dv; allowed 1e-9·(1 + |e1| + |v|).
+#[test]
+fn the_sliding_velocity_tolerance_by_hand() {
+    let tol = |dv: f64| 1e-9 * (1.0 + 0.5 + (1.0 - dv).abs());
+    let (result, report) = check_off(-1e-9, 0.0);
+    result.unwrap();
+    let slack = report
+        .tally(Property::SurfaceSlidingVelocity)
+        .unwrap()
+        .min_slack;
+    // (s = 1 + v carries the rounding of v = −1 − dv, ~1e-16.)
+    assert!((slack - (tol(-1e-9) - 1e-9)).abs() < 1e-15, "{slack}");
+    let c = check_off(-3e-9, 0.0).0.unwrap_err();
+    assert_eq!(c.property, Property::SurfaceSlidingVelocity, "{c}");
+    assert!((c.measured.1 - 3e-9).abs() < 1e-15, "{c}");
+    assert!((c.bound - tol(-3e-9)).abs() < 1e-22, "{c}");
+    assert_eq!(
+        &*c.note,
+        "the claimed sliding velocity does not solve s = 0"
+    );
+}
+
+/// The rate identity by central difference: with a ψ off by dpsi the measured ṡ = c·e2 + ë1
+/// = 10 misses Γë1 + ψ = 10 + dpsi by |dpsi|, allowed 1e-5·(1 + |Γë1| + |ψ|) +
+/// 8ε(1 + |s|)/h with h = min(1e-4, 1e-4·|e1|/|e2|, 1e-4·|e2|/|ë1|) = 1e-4/6 and s = 4.
+#[test]
+fn the_rate_tolerance_by_hand() {
+    let h = 1e-4 * 0.5 / 3.0;
+    let tol = |dpsi: f64| 1e-5 * (1.0 + 4.0 + (6.0 + dpsi)) + 8.0 * f64::EPSILON * 5.0 / h;
+    check_off(0.0, 1.0e-4).0.unwrap();
+    let c = check_off(0.0, 1.2e-4).0.unwrap_err();
+    assert_eq!(c.property, Property::SurfaceRate, "{c}");
+    assert!((c.measured.1 - 1.2e-4).abs() < 1e-9, "{c}");
+    assert!(
+        (c.bound - tol(1.2e-4)).abs() < 1e-15,
+        "{c}: bound vs {}",
+        tol(1.2e-4)
+    );
+    assert_eq!(c.input("h"), Some(&h.into()));
+    assert!(
+        matches!(c.input("Γᵢë1ᵢ + ψᵢ"), Some(slidemode::verify::Value::Scalar(x)) if (x - (10.0 + 1.2e-4)).abs() < 1e-12)
+    );
+    // The identity Γ·(Γ⁻¹ψ) = ψ itself holds here (Γ⁻¹ψ moved with ψ): its slack is
+    // 1e-9·(1 + |ψ| + |Γ·Γ⁻¹ψ|) = 1.3e-8 for the consistent surface.
+    let (result, report) = check_off(0.0, 0.0);
+    result.unwrap();
+    let slack = report.tally(Property::SurfaceRate).unwrap().min_slack;
+    assert!((slack - 1.3e-8).abs() < 1e-20, "{slack}");
+}
