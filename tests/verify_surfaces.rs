@@ -501,3 +501,52 @@ fn the_rate_tolerance_by_hand() {
     let slack = report.tally(Property::SurfaceRate).unwrap().min_slack;
     assert!((slack - 1.3e-8).abs() < 1e-20, "{slack}");
 }
+
+/// s = e2 + sgn(e1): on s = 0, ė1 = −sgn(e1), so e1 reaches the origin (the provided band,
+/// 0) at exactly |e1(0)|. Claimed so, it passes; claimed at half that, it is rejected.
+struct UnitSpeed {
+    claim: f64,
+}
+
+impl SlidingSurface<f64, 1> for UnitSpeed {
+    type State = ();
+    fn evaluate(&self, _: &(), ctx: &Context<f64, 1>) -> SurfaceValue<f64, 1> {
+        let e1 = ctx.error.e1[0];
+        SurfaceValue {
+            s: nalgebra::SVector::from([ctx.error.e2[0] + e1.signum()]),
+            gamma: nalgebra::SVector::from([1.0]),
+            psi: nalgebra::SVector::zeros(),
+            psi_over_gamma: nalgebra::SVector::zeros(),
+        }
+    }
+}
+
+impl SurfaceGuarantee<1> for UnitSpeed {
+    fn sliding_velocity(&self, _: usize, e1: f64, _: f64) -> f64 {
+        -e1.signum()
+    }
+    fn origin_time(&self, _: usize, e1_0: f64) -> Option<f64> {
+        Some(self.claim * e1_0.abs())
+    }
+}
+
+#[test]
+fn an_early_arrival_at_the_origin_is_rejected() {
+    let case = slidemode::verify::SurfaceCase {
+        joint: 0,
+        e1: nalgebra::SVector::from([0.5]),
+        e2: nalgebra::SVector::from([3.0]),
+        zeta: nalgebra::SVector::zeros(),
+        acceleration: nalgebra::SVector::from([4.0]),
+    };
+    let check = |claim: f64| {
+        let mut report = slidemode::verify::Report::default();
+        slidemode::verify::check_surface_case(&UnitSpeed { claim }, &config(), &case, &mut report)
+    };
+    check(1.0).unwrap();
+    let c = check(0.5).unwrap_err();
+    assert_eq!(c.property, Property::SurfaceOriginTime, "{c}");
+    // At t_end ≈ 0.25·(1 + 1e-3), e1 ≈ 0.25 of the way: well outside the band 0.
+    assert!((c.measured.1 - 0.25).abs() < 1e-3, "{c}");
+    assert_eq!(c.input("band"), Some(&0.0.into()));
+}
