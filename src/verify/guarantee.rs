@@ -94,20 +94,16 @@ impl<T: Real, G: ReachingGuarantee<T> + ?Sized> ReachingGuarantee<T> for &G {
 pub fn monotone_band<T: Real>(g: impl Fn(T) -> T, delta: T) -> Option<T> {
     let two = lit::<T>(2.0);
     // The first of 1, 2, 4, …, 2²⁰⁰ where g exceeds δ.
-    let mut hi = (0..=200).map(|n| two.powi(n)).find(|&x| g(x) > delta)?;
-    // Walk down until g ≤ δ; if g > δ all the way to a tiny x, the band is 0.
-    let floor = hi * T::default_epsilon() * T::default_epsilon();
-    let mut lo = hi;
-    loop {
-        lo /= two;
-        if lo < floor {
-            return Some(T::zero());
-        }
-        if !(g(lo) > delta) {
-            break;
-        }
-        hi = lo;
-    }
+    let top = (0..=200).map(|n| two.powi(n)).find(|&x| g(x) > delta)?;
+    // Down from there by halving to the first x with g ≤ δ; if g > δ all the way down to
+    // top·2⁻¹⁰⁴ (= top·ε² in f64), the band is 0.
+    let Some(mut lo) = (1..=104)
+        .map(|j| top * two.powi(-j))
+        .find(|&x| !(g(x) > delta))
+    else {
+        return Some(T::zero());
+    };
+    let mut hi = lo * two;
     // Invariant: g(lo) ≤ δ < g(hi).
     for _ in 0..200 {
         let mid = (lo + hi) * lit(0.5);
@@ -195,7 +191,9 @@ mod tests {
     fn the_band_of_a_monotone_speed_by_hand() {
         // g(x) = x crosses δ at δ, above and below 1 (the bracketing walks up or down; it
         // walks down to 1e-20 and below: only under hi·ε² is the band 0).
-        for delta in [3.0, 0.3, 1e-7, 1e-20] {
+        // Powers of two (0.5, 2) are hit exactly by the bracket: the band is then the
+        // next float above δ, where g first exceeds it.
+        for delta in [3.0, 0.3, 1e-7, 1e-20, 0.5, 2.0] {
             let b = monotone_band(|x: f64| x, delta).unwrap();
             assert!(close(b, delta, 1e-15) && b > delta, "{delta}: {b}");
         }
@@ -204,6 +202,12 @@ mod tests {
         // Above δ everywhere (a constant rate, or δ = 0 for g = x): no band.
         assert_eq!(monotone_band(|_: f64| 1.0, 0.5), Some(0.0));
         assert_eq!(monotone_band(|x: f64| x, 0.0), Some(0.0));
+        // The walk down stops at 2⁻¹⁰⁴ (from 1): a band of 1.5·2⁻¹⁰⁴ is still found, one
+        // of 0.5·2⁻¹⁰⁴ is 0.
+        let tiny = 2.0_f64.powi(-104);
+        let b = monotone_band(|x: f64| x, 1.5 * tiny).unwrap();
+        assert!(close(b, 1.5 * tiny, 1e-15), "{b}");
+        assert_eq!(monotone_band(|x: f64| x, 0.5 * tiny), Some(0.0));
         // Never above δ: no claim. The search looks up to x = 2²⁰⁰.
         assert_eq!(monotone_band(|x: f64| x.min(5.0), 5.0), None);
         assert_eq!(monotone_band(|x: f64| x, 2.0_f64.powi(200)), None);
