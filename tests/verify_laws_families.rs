@@ -510,7 +510,8 @@ fn the_gain_lyapunov_terms_by_hand() {
 // ---------------------------------------------------------------------------------
 
 /// A hand-written adaptation of one joint: K̇ = rate(K, sY), gain(K) = handed_out(K), and
-/// the claim K ∈ [0, 10].
+/// the claim K ∈ [0, 10] (the Plestan tests below use it too, against plestan()'s claim;
+/// there Y = sgn s, so sY = |s|).
 #[derive(Clone, Copy)]
 struct HandGain {
     rate: fn(f64, f64) -> f64,
@@ -672,31 +673,6 @@ fn a_sinusoidal_drive_is_applied_with_its_frequency_and_phase() {
 // 2e-4 s (PlestanCheckConfig::default()), δ = 1, K(0) = k0_ratio·δ.
 // ---------------------------------------------------------------------------------
 
-/// A one-joint adaptation with K̇ = rate(K, s) and the gain handed out = handed_out(K).
-#[derive(Clone, Copy)]
-struct HandPlestan {
-    rate: fn(f64, f64) -> f64,
-    handed_out: fn(f64) -> f64,
-}
-
-impl AdaptationLaw<f64, 1> for HandPlestan {
-    type State = SVector<f64, 1>;
-    fn initial_state(&self) -> SVector<f64, 1> {
-        SVector::from([1.0])
-    }
-    fn gain(&self, k: &SVector<f64, 1>) -> SVector<f64, 1> {
-        k.map(self.handed_out)
-    }
-    fn state_rate(
-        &self,
-        k: &SVector<f64, 1>,
-        s: &SVector<f64, 1>,
-        _: &SVector<f64, 1>,
-    ) -> SVector<f64, 1> {
-        SVector::from([(self.rate)(k[0], s[0])])
-    }
-}
-
 fn plestan_case(
     s0: f64,
     k0_ratio: f64,
@@ -715,7 +691,7 @@ fn plestan_case(
 }
 
 fn check_hand_plestan(
-    law: HandPlestan,
+    law: HandGain,
     case: &slidemode::verify::PlestanCase,
 ) -> (
     Result<(), slidemode::verify::Counterexample>,
@@ -740,7 +716,7 @@ fn plestan_hi(s0: f64, k0: f64) -> (f64, f64) {
 /// A frozen gain K = 2 stays inside: the tightest point is the upper end, hi + tol − 2.
 #[test]
 fn the_plestan_slack_by_hand() {
-    let frozen = HandPlestan {
+    let frozen = HandGain {
         rate: |_, _| 0.0,
         handed_out: |k| k,
     };
@@ -756,7 +732,7 @@ fn the_plestan_slack_by_hand() {
 /// from 0.3 passes min(K(0), μ) − 1e-9 = 0.2 − 1e-9 at the 501st (0.1998, t = 0.1002 s).
 #[test]
 fn a_plestan_gain_leaving_either_end_is_rejected_where_and_when_it_leaves() {
-    let rising = HandPlestan {
+    let rising = HandGain {
         rate: |_, _| 1.0,
         handed_out: |k| k,
     };
@@ -776,7 +752,7 @@ fn a_plestan_gain_leaving_either_end_is_rejected_where_and_when_it_leaves() {
     );
     assert_eq!(c.input("K(0)"), Some(&2.0.into()));
     assert_eq!(c.input("F̃ amplitude"), Some(&0.5.into()));
-    let falling = HandPlestan {
+    let falling = HandGain {
         rate: |_, _| -1.0,
         handed_out: |k| k,
     };
@@ -792,13 +768,13 @@ fn a_plestan_gain_leaving_either_end_is_rejected_where_and_when_it_leaves() {
 }
 
 /// The gain handed out is 0, so ṡ = F̃(t) = a·δ (constant, or sin(ωt + φ) with ω = 1e-9,
-/// φ = π/2: the same to 1e-17), and K̇ = s: K(t) = k0 + s0·t + aδt²/2, a polynomial RK4
+/// φ = π/2: the same to 1e-17), and K̇ = sY = |s| = s (Y = sgn s, s > 0 here): K(t) = k0 + s0·t + aδt²/2, a polynomial RK4
 /// integrates exactly. From s0 = 0.01, k0 = 2, a = 1 it passes hi + tol at the first step
 /// n with 0.01·t + t²/2 > hi + tol − 2, t = n·h.
 #[test]
 fn the_plestan_disturbance_drives_s_as_configured() {
-    let integrating = HandPlestan {
-        rate: |_, s| s,
+    let integrating = HandGain {
+        rate: |_, drive| drive,
         handed_out: |_| 0.0,
     };
     let (hi, tol) = plestan_hi(0.01, 2.0);
@@ -875,7 +851,7 @@ fn a_plestan_case_on_the_surface_stays_there() {
 /// δ and the amplitude a·δ = 1.
 #[test]
 fn the_plestan_floor_slack_and_the_counterexample_inputs() {
-    let frozen = HandPlestan {
+    let frozen = HandGain {
         rate: |_, _| 0.0,
         handed_out: |k| k,
     };
@@ -883,7 +859,7 @@ fn the_plestan_floor_slack_and_the_counterexample_inputs() {
     result.unwrap();
     let slack = report.tally(Property::GainBounded).unwrap().min_slack;
     assert!((slack - (0.1 + 1e-9)).abs() < 1e-13, "{slack}");
-    let rising = HandPlestan {
+    let rising = HandGain {
         rate: |_, _| 1.0,
         handed_out: |k| k,
     };

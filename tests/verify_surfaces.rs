@@ -403,6 +403,17 @@ fn invalid_configurations_are_errors() {
 // by `dpsi` (Γ⁻¹ψ kept consistent).
 // ---------------------------------------------------------------------------------
 
+/// One joint at e1 = 0.5, e2 = 3, ë1 = 4 (ζ = 0).
+fn hand_case() -> slidemode::verify::SurfaceCase<1> {
+    slidemode::verify::SurfaceCase {
+        joint: 0,
+        e1: nalgebra::SVector::from([0.5]),
+        e2: nalgebra::SVector::from([3.0]),
+        zeta: nalgebra::SVector::zeros(),
+        acceleration: nalgebra::SVector::from([4.0]),
+    }
+}
+
 struct Off {
     inner: LinearSurface<f64, 1>,
     dv: f64,
@@ -440,13 +451,7 @@ fn check_off(
         dv,
         dpsi,
     };
-    let case = slidemode::verify::SurfaceCase {
-        joint: 0,
-        e1: nalgebra::SVector::from([0.5]),
-        e2: nalgebra::SVector::from([3.0]),
-        zeta: nalgebra::SVector::zeros(),
-        acceleration: nalgebra::SVector::from([4.0]),
-    };
+    let case = hand_case();
     let mut report = slidemode::verify::Report::default();
     let result = slidemode::verify::check_surface_case(&surface, &config(), &case, &mut report);
     (result, report)
@@ -532,13 +537,7 @@ impl SurfaceGuarantee<1> for UnitSpeed {
 
 #[test]
 fn an_early_arrival_at_the_origin_is_rejected() {
-    let case = slidemode::verify::SurfaceCase {
-        joint: 0,
-        e1: nalgebra::SVector::from([0.5]),
-        e2: nalgebra::SVector::from([3.0]),
-        zeta: nalgebra::SVector::zeros(),
-        acceleration: nalgebra::SVector::from([4.0]),
-    };
+    let case = hand_case();
     let check = |claim: f64| {
         let mut report = slidemode::verify::Report::default();
         slidemode::verify::check_surface_case(&UnitSpeed { claim }, &config(), &case, &mut report)
