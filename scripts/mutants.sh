@@ -6,7 +6,10 @@
 #   scripts/mutants.sh run GROUP [K N]       # one group (or its shard K of N: a job-array task);
 #                                            # MUTANTS_PENDING=1: only its mutants that have no
 #                                            # verdict yet (here or in the committed records);
-#                                            # MUTANTS_FILES="a.rs b.rs": only those files
+#                                            # MUTANTS_FILES="a.rs b.rs": only those files;
+#                                            # MUTANTS_TARGETS="t1 t2": a first pass against
+#                                            # only those of its tests (then `recheck GROUP
+#                                            # scoped` gives the survivors all of them)
 #   scripts/mutants.sh recheck GROUP [scoped]  # re-test that group's survivors against the
 #                                            # whole `cargo test --all-features` (or, with
 #                                            # `scoped`, the group's tests again: after
@@ -68,7 +71,7 @@ file_args() {
 target_args() {
     local t
     case "$1" in cli | cli-* | paper) printf -- '--cargo-arg=--features=cli\n' ;; esac
-    for t in $(field "$1" 3); do
+    for t in ${2:-$(field "$1" 3)}; do
         if [ "$t" = lib ]; then printf -- '--cargo-arg=--lib\n'; else printf -- '--cargo-arg=--test=%s\n' "$t"; fi
     done
 }
@@ -87,13 +90,14 @@ run_group() {
         first=${first##*/}
         out="$out-${first%.rs}"
     fi
+    [ -z "${MUTANTS_TARGETS:-}" ] || out="$out-quick"
     if [ $# -ge 3 ]; then
         out="$out-$2-of-$3"
         shard=(--shard "$2/$3")
     fi
     local files targets pending=()
     mapfile -t files < <(file_args "$g")
-    mapfile -t targets < <(target_args "$g")
+    mapfile -t targets < <(target_args "$g" "${MUTANTS_TARGETS:-}")
     if [ -n "${MUTANTS_PENDING:-}" ]; then
         mapfile -t pending < <(records pending "$g" | as_re_args)
         [ ${#pending[@]} -gt 0 ] || { echo "$g: every mutant has a verdict"; return 0; }
@@ -164,7 +168,7 @@ all)
     records summary
     ;;
 *)
-    sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'
     exit 2
     ;;
 esac
