@@ -260,3 +260,84 @@ fn singular_mass_matrix_is_an_error_not_a_nan() {
         Err(slidemode::ModelError::SingularMassMatrix { pivot: 2 })
     );
 }
+
+/// The tolerances of `validate` (1e-9 on a rotation's max |RᵀR − 1|, 1e-10 · max(1,
+/// max |I_ij|) on an inertia's asymmetry and negative eigenvalue) are inclusive: a value
+/// exactly at the tolerance is accepted, one past it refused. The values are exact in
+/// floating point, by hand.
+#[test]
+fn the_tolerances_are_inclusive_and_the_inertias_scale_with_its_size() {
+    // R = [[1, e, 0], [0, 1, 0], [0, 0, 1]]: RᵀR − 1 has e off the diagonal and
+    // fl(1 + e²) − 1 = 0 on it, so the orthogonality error is e exactly; det R = 1.
+    let skewed = |e: f64| [[1.0, e, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let mut d = valid();
+    d.bodies[1].placement_rotation = skewed(1e-9);
+    assert!(build(&d).is_ok());
+    let e = with(|d| d.bodies[1].placement_rotation = skewed(2e-9));
+    assert!(
+        matches!(e, DynamicsError::InvalidRotation { body: 1, orthogonality_error, .. } if orthogonality_error == 2e-9),
+        "{e:?}"
+    );
+    // Inertia entries ≤ 1: the tolerance is 1e-10 itself.
+    let mut d = valid();
+    d.bodies[0].inertial.inertia_about_com[0][1] = 1e-10;
+    assert!(build(&d).is_ok());
+    let e = with(|d| d.bodies[0].inertial.inertia_about_com[0][1] = 2e-10);
+    assert!(
+        matches!(e, DynamicsError::AsymmetricInertia { body: 0, asymmetry, .. } if asymmetry == 2e-10),
+        "{e:?}"
+    );
+    // diag(1, 1, low): the tolerance is 1e-10, and the eigen-solver returns the diagonal
+    // exactly (checked first, since the boundary case rests on it).
+    let diagonal = |low: f64| [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, low]];
+    let lowest = |low| {
+        nalgebra::Matrix3::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, low)
+            .symmetric_eigenvalues()
+            .min()
+    };
+    assert_eq!(lowest(-1e-10), -1e-10);
+    let mut d = valid();
+    d.bodies[2].inertial.inertia_about_com = diagonal(-1e-10);
+    assert!(build(&d).is_ok());
+    let e = with(|d| d.bodies[2].inertial.inertia_about_com = diagonal(-2e-10));
+    assert!(
+        matches!(e, DynamicsError::InertiaNotPositiveSemidefinite { body: 2, min_eigenvalue, .. } if min_eigenvalue == lowest(-2e-10)),
+        "{e:?}"
+    );
+    // Entries of 1e4: the tolerance grows to 1e-6, so an asymmetry of 5e-7 is rounding.
+    let big = |off: f64| [[1e4, off, 0.0], [0.0, 1e4, 0.0], [0.0, 0.0, 1e4]];
+    let mut d = valid();
+    d.bodies[0].inertial.inertia_about_com = big(5e-7);
+    assert!(build(&d).is_ok());
+    let e = with(|d| d.bodies[0].inertial.inertia_about_com = big(2e-6));
+    assert!(
+        matches!(e, DynamicsError::AsymmetricInertia { body: 0, asymmetry, .. } if asymmetry == 2e-6),
+        "{e:?}"
+    );
+}
+
+/// Joint limits: lower = upper is a joint held at one position (accepted); a velocity or
+/// effort limit must be > 0, so 0 is refused.
+#[test]
+fn limits_may_pin_a_joint_but_a_zero_rate_limit_is_refused() {
+    use slidemode::dynamics::JointLimits;
+    let mut d = valid();
+    d.bodies[1].limits.position = Some((0.5, 0.5));
+    assert!(build(&d).is_ok());
+    for limits in [
+        JointLimits {
+            velocity: Some(0.0),
+            ..Default::default()
+        },
+        JointLimits {
+            effort: Some(0.0),
+            ..Default::default()
+        },
+    ] {
+        let e = with(|d| d.bodies[1].limits = limits);
+        assert!(
+            matches!(e, DynamicsError::InvalidLimits { body: 1, .. }),
+            "{limits:?}: {e:?}"
+        );
+    }
+}

@@ -548,3 +548,71 @@ fn welding_finite_links_into_an_infinite_body_is_an_error() {
     assert!(matches!(e, UrdfError::NonFinite { .. }), "{e}");
     says(&e, &["`j1`", "welded"]);
 }
+
+/// A revolute joint whose link has no mass still moves something when a rotor (inertia,
+/// no mass) hangs below it: the rotor turns with it.
+#[test]
+fn a_massless_link_carrying_a_rotor_is_accepted() {
+    let rotor = r#"<link name="rotor"><inertial><mass value="0"/>
+        <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>"#;
+    let d = load(&[
+        "<link name=\"base\"/>".into(),
+        "<link name=\"virtual\"/>".into(),
+        rotor.into(),
+        joint("j1", "revolute", "base", "virtual"),
+        joint("j2", "revolute", "virtual", "rotor"),
+    ])
+    .unwrap();
+    assert_eq!(d.bodies.len(), 2);
+}
+
+/// Runs `f` on its own thread; the test fails unless it returns within `secs`. The
+/// loader's scans of the raw text must end on every input: a scan that stops advancing
+/// would hang the caller instead of returning an error.
+fn within<T: Send + 'static>(secs: u64, f: impl FnOnce() -> T + Send + 'static) -> T {
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let _ = tx.send(f());
+    });
+    rx.recv_timeout(std::time::Duration::from_secs(secs))
+        .expect("the load did not return in time (or panicked)")
+}
+
+/// Each construct the pre-parse depth scan skips (comments, CDATA, processing
+/// instructions, declarations with and without an internal subset, end tags, quoted `>`),
+/// then one level too deep: the load returns, with the depth error on the deep line. And
+/// the scan for an unknown joint type (after urdf-rs rejects the document) returns.
+#[test]
+fn every_scan_of_the_raw_text_ends() {
+    use slidemode::dynamics::MAX_URDF_DEPTH;
+    for piece in [
+        "<!-- c -->",
+        "<![CDATA[ d ]]>",
+        "<?pi x?>",
+        "<!DOCTYPE r [<!ELEMENT a ANY>]>",
+        "<!DOCTYPE r>",
+        "</x>",
+        "<a x='>'/>",
+    ] {
+        // 65 levels: one too deep even after `</x>` has closed the robot.
+        let xml = format!(
+            "<robot name=\"r\">\n{piece}\n{}",
+            "<a>".repeat(MAX_URDF_DEPTH + 1)
+        );
+        let e = within(20, move || load_urdf_str(&xml, FILE)).unwrap_err();
+        assert!(
+            matches!(e, UrdfError::TooDeep { line: 3, .. }),
+            "{piece}: {e}"
+        );
+    }
+    let xml = robot(&[
+        "<link name=\"base\"/>".into(),
+        link("l1"),
+        joint("j1", "hinge", "base", "l1"),
+    ]);
+    let e = within(20, move || load_urdf_str(&xml, FILE)).unwrap_err();
+    assert!(
+        matches!(&e, UrdfError::UnknownJointType { joint, kind, .. } if joint == "j1" && kind == "hinge"),
+        "{e:?}"
+    );
+}
