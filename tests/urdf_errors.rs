@@ -616,3 +616,123 @@ fn every_scan_of_the_raw_text_ends() {
         "{e:?}"
     );
 }
+
+/// A link with `mass` kg at `com` and the diagonal inertia `diag` about it.
+fn body(name: &str, mass: f64, com: f64, diag: [f64; 3]) -> String {
+    let [x, y, z] = diag;
+    format!(
+        r#"<link name="{name}"><inertial><origin xyz="{com} 0 0"/><mass value="{mass}"/>
+        <inertia ixx="{x}" ixy="0" ixz="0" iyy="{y}" iyz="0" izz="{z}"/></inertial></link>"#
+    )
+}
+
+/// Links welded by a fixed joint become one body (parallel-axis theorem): rotational
+/// inertias add, with the shift m_a m_b/m (|d|² 1 − d dᵀ); massless ones just add.
+#[test]
+fn welded_rotational_inertias_add() {
+    let welded = |a: String, b: String| {
+        load(&[
+            "<link name=\"base\"/>".into(),
+            a,
+            b,
+            joint("j1", "revolute", "base", "a"),
+            joint("weld", "fixed", "a", "b"),
+        ])
+        .unwrap()
+        .bodies[0]
+            .inertial
+    };
+    // Two rotors without mass: diag(1, 1, 1) + diag(1, 2, 3).
+    let i = welded(
+        body("a", 0.0, 0.0, [1.0; 3]),
+        body("b", 0.0, 0.0, [1.0, 2.0, 3.0]),
+    );
+    assert_eq!(i.mass, 0.0);
+    assert_eq!(
+        i.inertia_about_com,
+        [[2.0, 0.0, 0.0], [0.0, 3.0, 0.0], [0.0, 0.0, 4.0]]
+    );
+    // 1 kg at x = 0 and 3 kg at x = 1 + 1 (the weld is 1 m along x): m = 4, c = 1.5,
+    // d = 2, shift = (1·3/4)·4 = 3 about y and z.
+    let i = welded(
+        body("a", 1.0, 0.0, [1.0; 3]),
+        body("b", 3.0, 1.0, [1.0, 2.0, 3.0]),
+    );
+    assert_eq!((i.mass, i.com), (4.0, [1.5, 0.0, 0.0]));
+    assert_eq!(
+        i.inertia_about_com,
+        [[2.0, 0.0, 0.0], [0.0, 6.0, 0.0], [0.0, 0.0, 7.0]]
+    );
+}
+
+/// rpy at angles where no sine or cosine is 0 or ±1: R = Rz(y) Ry(p) Rx(r), each factor
+/// written out.
+#[test]
+fn rpy_is_yaw_pitch_roll_at_a_generic_angle() {
+    let (r, p, y) = (0.3_f64, 0.4_f64, 0.5_f64);
+    let j = format!(
+        r#"<joint name="j1" type="revolute"><parent link="base"/><child link="l1"/>
+        <origin rpy="{r} {p} {y}"/></joint>"#
+    );
+    let d = load(&["<link name=\"base\"/>".into(), link("l1"), j]).unwrap();
+    let (s, c) = (f64::sin, f64::cos);
+    let rz = nalgebra::Matrix3::new(c(y), -s(y), 0.0, s(y), c(y), 0.0, 0.0, 0.0, 1.0);
+    let ry = nalgebra::Matrix3::new(c(p), 0.0, s(p), 0.0, 1.0, 0.0, -s(p), 0.0, c(p));
+    let rx = nalgebra::Matrix3::new(1.0, 0.0, 0.0, 0.0, c(r), -s(r), 0.0, s(r), c(r));
+    let want = rz * ry * rx;
+    for (i, row) in d.bodies[0].placement_rotation.iter().enumerate() {
+        for (k, x) in row.iter().enumerate() {
+            assert!((x - want[(i, k)]).abs() < 1e-15, "{row:?} vs {want}");
+        }
+    }
+}
+
+/// A link's inertia may be indefinite by the rounding of its printed digits: by
+/// 10⁻¹²·(1 + |tr I|), inclusive.
+#[test]
+fn an_inertial_is_positive_semidefinite_up_to_its_trace_scaled_rounding() {
+    let rotor = |diag| {
+        load(&[
+            "<link name=\"base\"/>".into(),
+            body("a", 1.0, 0.5, diag),
+            joint("j1", "revolute", "base", "a"),
+        ])
+    };
+    // tr = 2000: the allowance is 2.001e-9, so −1e-10 is rounding.
+    assert!(rotor([1e3, 1e3, -1e-10]).is_ok());
+    // tr = 0: the allowance is 1e-12 itself; −1e-12 is allowed, −2e-12 is not.
+    assert!(rotor([1e-12, 0.0, -1e-12]).is_ok());
+    let e = rotor([2e-12, 0.0, -2e-12]).unwrap_err();
+    assert!(
+        matches!(&e, UrdfError::InvalidInertial { link, .. } if link == "a"),
+        "{e:?}"
+    );
+    says(&e, &["`a`", "positive semi-definite"]);
+}
+
+/// Two finite links whose union's COM overflows (10³⁰⁸ kg · 10 m): a typed error naming
+/// the body, though the mass itself stays finite.
+#[test]
+fn a_welded_centre_of_mass_that_overflows_is_an_error() {
+    let e = load(&[
+        "<link name=\"base\"/>".into(),
+        body("a", 1e308, 10.0, [1.0; 3]),
+        body("b", 1.0, 0.0, [1.0; 3]),
+        joint("j1", "revolute", "base", "a"),
+        joint("weld", "fixed", "a", "b"),
+    ])
+    .unwrap_err();
+    assert!(matches!(e, UrdfError::NonFinite { .. }), "{e:?}");
+    says(&e, &["`j1`", "welded"]);
+}
+
+/// The unknown-type message is worded from the raw text; single-quoted attributes count.
+#[test]
+fn an_unknown_joint_type_in_single_quotes_is_named() {
+    let j = "<joint name='j1' type='hinge'><parent link='base'/><child link='l1'/></joint>";
+    let e = load(&["<link name='base'/>".into(), link("l1"), j.into()]).unwrap_err();
+    assert!(
+        matches!(&e, UrdfError::UnknownJointType { joint, kind, .. } if joint == "j1" && kind == "hinge"),
+        "{e:?}"
+    );
+}
