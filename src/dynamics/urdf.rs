@@ -134,9 +134,9 @@ fn unknown_joint_type(xml: &str) -> Option<(String, String)> {
         "planar",
         "spherical",
     ];
-    let mut rest = xml;
-    while let Some(at) = rest.find("<joint") {
-        rest = &rest[at + "<joint".len()..];
+    // One pass over the occurrences: the scan ends whatever the text holds.
+    for (at, open) in xml.match_indices("<joint") {
+        let rest = &xml[at + open.len()..];
         if !rest.starts_with(|c: char| c.is_whitespace()) {
             continue;
         }

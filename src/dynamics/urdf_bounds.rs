@@ -36,11 +36,15 @@ pub(crate) fn check_text(xml: &str, file: &str) -> Result<(), UrdfError> {
     }
     let b = xml.as_bytes();
     let mut depth = 0usize;
-    let mut i = 0;
-    while let Some(off) = memchr(b'<', &b[i..]) {
-        let start = i + off;
+    // One pass over the `<`s (so the scan ends whatever the text holds); those inside a
+    // construct already read (before `resume`) are skipped.
+    let mut resume = 0;
+    for start in (0..b.len()).filter(|&k| b[k] == b'<') {
+        if start < resume {
+            continue;
+        }
         let rest = &b[start..];
-        i = if rest.starts_with(b"<!--") {
+        resume = if rest.starts_with(b"<!--") {
             skip_past(b, start + 4, b"-->")
         } else if rest.starts_with(b"<![CDATA[") {
             skip_past(b, start + 9, b"]]>")
@@ -103,9 +107,7 @@ fn skip_past(b: &[u8], from: usize, pat: &[u8]) -> usize {
 /// the tag is self-closing (`/>`); `>` inside quoted attribute values does not count.
 fn tag_end(b: &[u8], from: usize) -> (usize, bool) {
     let mut quote = None;
-    let mut k = from;
-    while k < b.len() {
-        let c = b[k];
+    for (k, &c) in b.iter().enumerate().skip(from) {
         match quote {
             Some(q) if c == q => quote = None,
             Some(_) => {}
@@ -113,7 +115,6 @@ fn tag_end(b: &[u8], from: usize) -> (usize, bool) {
             None if c == b'>' => return (k + 1, k > from && b[k - 1] == b'/'),
             None => {}
         }
-        k += 1;
     }
     (b.len(), false)
 }
