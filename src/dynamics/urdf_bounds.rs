@@ -52,15 +52,17 @@ pub(crate) fn check_text(xml: &str, file: &str) -> Result<(), UrdfError> {
             skip_past(b, start + 2, b"?>")
         } else if rest.starts_with(b"<!") {
             // A declaration (DOCTYPE, possibly with an internal subset in [ ]).
+            // Without a subset it holds no `<`: nothing to skip.
             match memchr(b'[', rest).zip(memchr(b'>', rest)) {
                 Some((open, close)) if open < close => skip_past(b, start + open, b"]>"),
-                _ => skip_past(b, start + 2, b">"),
+                _ => resume,
             }
         } else if rest.starts_with(b"</") {
+            // An end tag holds no `<` either.
             depth = depth.saturating_sub(1);
-            skip_past(b, start + 2, b">")
+            resume
         } else {
-            let (end, self_closing) = tag_end(b, start + 1);
+            let (end, self_closing) = tag_end(b, start);
             if !self_closing {
                 depth += 1;
                 if depth > MAX_URDF_DEPTH {
@@ -103,16 +105,17 @@ fn skip_past(b: &[u8], from: usize, pat: &[u8]) -> usize {
         .map_or(b.len(), |p| from + p + pat.len())
 }
 
-/// The index past the `>` closing a start tag whose name begins at `from`, and whether
-/// the tag is self-closing (`/>`); `>` inside quoted attribute values does not count.
-fn tag_end(b: &[u8], from: usize) -> (usize, bool) {
+/// The index past the `>` closing the start tag whose `<` is at `start`, and whether the
+/// tag is self-closing (`/>`); `>` inside quoted attribute values does not count.
+fn tag_end(b: &[u8], start: usize) -> (usize, bool) {
     let mut quote = None;
-    for (k, &c) in b.iter().enumerate().skip(from) {
+    for (k, &c) in b.iter().enumerate().skip(start) {
         match quote {
             Some(q) if c == q => quote = None,
             Some(_) => {}
             None if c == b'"' || c == b'\'' => quote = Some(c),
-            None if c == b'>' => return (k + 1, k > from && b[k - 1] == b'/'),
+            // k > start (b[start] is the `<`), so b[k − 1] is inside the tag.
+            None if c == b'>' => return (k + 1, b[k - 1] == b'/'),
             None => {}
         }
     }
