@@ -580,3 +580,49 @@ fn the_adaptive_step_limit_stops_a_run_where_it_is_reached() {
     assert!((y[0] - (-10.0f64).exp()).abs() < 1e-9);
     assert!(dp.stats().accepted >= 100);
 }
+
+/// Tolerances for the two tests below: tight enough that ẏ = −y on [0, 5] takes tens of
+/// steps.
+const TIGHT: Tolerances<f64> = Tolerances {
+    rtol: 1e-8,
+    atol: 1e-10,
+    initial_step: 1e-3,
+    min_step: 1e-12,
+    max_step: 1.0,
+};
+
+/// The step control's error norm is a root mean square over the components (Hairer,
+/// Nørsett & Wanner, *Solving ODEs I*, §II.4, Eq. 4.11): two identical copies of ẏ = −y
+/// (whose mean of two equal squares is exact) take exactly the steps of one, to the same
+/// values.
+#[test]
+fn the_error_norm_is_a_root_mean_square_over_the_components() {
+    let mut one = DormandPrince::new(TIGHT).unwrap();
+    let mut minus = |_t: f64, y: &SVector<f64, 1>| Ok::<_, ()>(-*y);
+    let y1 = one
+        .advance(&mut minus, 0.0, SVector::<f64, 1>::new(1.0), 5.0)
+        .unwrap();
+    let mut two = DormandPrince::new(TIGHT).unwrap();
+    let mut minus2 = |_t: f64, y: &SVector<f64, 2>| Ok::<_, ()>(-*y);
+    let y2 = two
+        .advance(&mut minus2, 0.0, SVector::<f64, 2>::repeat(1.0), 5.0)
+        .unwrap();
+    assert!(one.stats().accepted > 10, "{:?}", one.stats());
+    assert_eq!(one.stats(), two.stats());
+    assert_eq!(y2, SVector::<f64, 2>::repeat(y1[0]));
+}
+
+/// `advance` integrates any positive interval, however far from t = 0: ẏ = 1 over
+/// [10⁶, 10⁶ + 2⁻²⁰] (both ends exact) gains 2⁻²⁰ in one step. Its end-of-interval slack is
+/// relative to the interval's length, not to t.
+#[test]
+fn a_short_interval_far_from_the_origin_is_integrated() {
+    let (t0, dt) = (1e6, 2f64.powi(-20));
+    let mut dp = DormandPrince::new(TIGHT).unwrap();
+    let mut one = |_t: f64, _: &SVector<f64, 1>| Ok::<_, ()>(SVector::<f64, 1>::new(1.0));
+    let y = dp
+        .advance(&mut one, t0, SVector::<f64, 1>::zeros(), t0 + dt)
+        .unwrap();
+    assert!((y[0] - dt).abs() < 1e-12 * dt, "{}", y[0]);
+    assert_eq!(dp.stats().accepted, 1);
+}
