@@ -626,3 +626,99 @@ fn a_short_interval_far_from_the_origin_is_integrated() {
     assert!((y[0] - dt).abs() < 1e-12 * dt, "{}", y[0]);
     assert_eq!(dp.stats().accepted, 1);
 }
+
+/// ẏ = 1: every step's error estimate is 0 (to rounding), so each accepted step grows h by
+/// the largest factor, 5, up to `max_step`.
+fn unit_slope(_t: f64, _: &SVector<f64, 1>) -> Result<SVector<f64, 1>, ()> {
+    Ok(SVector::<f64, 1>::new(1.0))
+}
+
+/// A zero-length advance returns the state as it is, with no step.
+#[test]
+fn a_zero_length_advance_is_the_identity() {
+    let mut dp = DormandPrince::new(TIGHT).unwrap();
+    let y0 = SVector::<f64, 1>::new(3.0);
+    assert_eq!(dp.advance(&mut unit_slope, 2.0, y0, 2.0).unwrap(), y0);
+    assert_eq!(dp.stats(), Default::default());
+}
+
+/// The step size carries over between calls, and a final step shortened to land on t1
+/// does not shrink it. ẏ = 1 from h = 0.1 (max 10): steps 0.1 and 0.5 reach t = 0.6 with
+/// h = 2.5, then 0.4 lands on 1, keeping 2.5; so [1, 3.25] is one step of 2.25 (a kept
+/// h = 0.4·5 = 2 would take two).
+#[test]
+fn the_step_size_survives_a_shortened_final_step() {
+    let tol = Tolerances {
+        initial_step: 0.1,
+        max_step: 10.0,
+        ..TIGHT
+    };
+    let mut dp = DormandPrince::new(tol).unwrap();
+    let y = dp
+        .advance(&mut unit_slope, 0.0, SVector::<f64, 1>::zeros(), 1.0)
+        .unwrap();
+    assert!((y[0] - 1.0).abs() < 1e-14);
+    assert_eq!((dp.stats().accepted, dp.stats().rejected), (3, 0));
+    let y = dp.advance(&mut unit_slope, 1.0, y, 3.25).unwrap();
+    assert!((y[0] - 3.25).abs() < 1e-14);
+    assert_eq!((dp.stats().accepted, dp.stats().rejected), (4, 0));
+}
+
+/// Rejected steps count, towards the stats and the step limit: ẏ = 1 is undefined (NaN)
+/// past t = 0.3, so from h = 1 on [0, 1] the first try is rejected (its factor is the
+/// smallest, 0.2) and h = 0.2 = `min_step` is still allowed: accepted, to t = 0.2, h = 1;
+/// then 0.8 is rejected and 0.16 < `min_step` fails there.
+#[test]
+fn rejections_count_and_the_smallest_step_is_allowed() {
+    let mut f = |t: f64, y: &SVector<f64, 1>| {
+        Ok::<_, ()>(if t > 0.3 {
+            SVector::<f64, 1>::new(f64::NAN)
+        } else {
+            unit_slope(t, y)?
+        })
+    };
+    let tol = Tolerances {
+        initial_step: 1.0,
+        min_step: 0.2,
+        max_step: 1.0,
+        ..TIGHT
+    };
+    let mut dp = DormandPrince::new(tol).unwrap();
+    match dp.advance(&mut f, 0.0, SVector::<f64, 1>::zeros(), 1.0) {
+        Err(slidemode::sim::ode::AdaptiveFailure::StepSizeUnderflow { t, y, h }) => {
+            assert_eq!(t, 0.2);
+            assert!((y[0] - 0.2).abs() < 1e-15, "{y}");
+            assert!((h - 0.16).abs() < 1e-15, "{h}");
+        }
+        other => panic!("expected a step-size underflow, got {other:?}"),
+    }
+    assert_eq!((dp.stats().accepted, dp.stats().rejected), (1, 2));
+    // With a limit of 2 tried steps the same run stops after the accepted one: the
+    // rejection counts.
+    let mut dp = DormandPrince::new(tol).unwrap().with_step_limit(2);
+    match dp.advance(&mut f, 0.0, SVector::<f64, 1>::zeros(), 1.0) {
+        Err(slidemode::sim::ode::AdaptiveFailure::StepLimit { t, steps, .. }) => {
+            assert_eq!((t, steps), (0.2, 2));
+        }
+        other => panic!("expected the step limit, got {other:?}"),
+    }
+}
+
+/// A step that would not move t (below its resolution) is an error, not a silent no-op:
+/// at t = 1, h = 0.75·2⁻⁵³ rounds t + h back to 1.
+#[test]
+fn a_step_below_the_resolution_of_t_is_an_error() {
+    let h0 = 0.75 * 2f64.powi(-53);
+    let tol = Tolerances {
+        initial_step: h0,
+        min_step: 1e-300,
+        ..TIGHT
+    };
+    let mut dp = DormandPrince::new(tol).unwrap();
+    match dp.advance(&mut unit_slope, 1.0, SVector::<f64, 1>::zeros(), 2.0) {
+        Err(slidemode::sim::ode::AdaptiveFailure::StepSizeUnderflow { t, h, .. }) => {
+            assert_eq!((t, h), (1.0, h0));
+        }
+        other => panic!("expected a step-size underflow, got {other:?}"),
+    }
+}
