@@ -166,3 +166,32 @@ fn paper_loop_rk4_dopri_and_sampled_data_agree() {
     );
     assert!(fine < 1e-3, "sampled-data at 0.1 ms: {fine}");
 }
+
+/// A recording by hand: a sample's errors, a series, and the push rule (the first sample
+/// fixes the signals; a later one must send the same, or nothing is appended).
+#[test]
+fn a_trajectory_records_by_hand() {
+    use slidemode::context::SignalSink;
+    use slidemode::sim::{Sample, Trajectory};
+    let at = |t: f64| Sample::<f64, 1> {
+        t,
+        q: Vector1::new(3.0 * t),
+        qd: Vector1::new(5.0),
+        q_d: Vector1::new(t),
+        qd_d: Vector1::new(1.0),
+        u: Vector1::new(-t),
+    };
+    // e1 = q − q_d = 2t, e2 = q̇ − q̇_d = 4.
+    assert_eq!(at(2.0).e1(), Vector1::new(4.0));
+    assert_eq!(at(2.0).e2(), Vector1::new(4.0));
+    let mut traj = Trajectory::<f64, 1>::with_capacity(3, 0);
+    assert!(traj.is_empty());
+    assert!(traj.push(at(0.0), |_| {}));
+    assert!(traj.push(at(0.5), |_| {}));
+    assert_eq!(traj.series(|s| s.u[0]).collect::<Vec<_>>(), [0.0, -0.5]);
+    // Recorded without signals, so a later sample that sends one is refused.
+    let sends = |sink: &mut dyn SignalSink<f64, 1>| sink.signal("s", &Vector1::new(1.0));
+    assert!(!traj.push(at(1.0), sends));
+    assert_eq!(traj.len(), 2);
+    assert!(traj.signal("s").is_none());
+}
