@@ -194,4 +194,16 @@ fn a_trajectory_records_by_hand() {
     assert!(!traj.push(at(1.0), sends));
     assert_eq!(traj.len(), 2);
     assert!(traj.signal("s").is_none());
+    // Recorded with two signals, so a later sample that sends only the first is refused.
+    let mut traj = Trajectory::<f64, 1>::with_capacity(2, 2);
+    let both = |sink: &mut dyn SignalSink<f64, 1>| {
+        sink.signal("a", &Vector1::new(1.0));
+        sink.signal("b", &Vector1::new(2.0));
+    };
+    assert!(traj.push(at(0.0), both));
+    let first = |sink: &mut dyn SignalSink<f64, 1>| sink.signal("a", &Vector1::new(3.0));
+    assert!(!traj.push(at(0.5), first));
+    assert!(traj.push(at(0.5), both));
+    assert_eq!(traj.signal_at("b", 1), Some(&Vector1::new(2.0)));
+    assert_eq!(traj.len(), 2);
 }

@@ -181,8 +181,10 @@ impl<T: Real, const N: usize> Trajectory<T, N> {
         };
         signals(&mut sink);
         let (next, consistent) = (sink.next, sink.consistent);
-        if !consistent || (start > 0 || !self.samples.is_empty()) && next != self.signal_names.len()
-        {
+        // The first sample names its signals as it sends them, so only a later one can
+        // differ: the sink refuses an unknown or out-of-order name, and one left out shows
+        // as fewer values than names.
+        if !consistent || next != self.signal_names.len() {
             self.signal_values.truncate(start);
             return false;
         }
