@@ -538,7 +538,9 @@ fn a_collapsing_adaptive_step_is_a_typed_failure() {
         min_step: 1e-6,
         max_step: 0.1,
     };
-    let mut dp = DormandPrince::new(tol).unwrap();
+    // The step limit only bounds a broken step control (without `min_step` it would crawl
+    // at t = 1); the run fails by underflow long before it.
+    let mut dp = DormandPrince::new(tol).unwrap().with_step_limit(100_000);
     let r = dp.advance(&mut f, 0.0, SVector::<f64, 1>::new(1.0), 2.0);
     match r {
         Err(slidemode::sim::ode::AdaptiveFailure::StepSizeUnderflow { t, h, .. }) => {
