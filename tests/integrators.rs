@@ -203,7 +203,17 @@ fn a_trajectory_records_by_hand() {
     assert!(traj.push(at(0.0), both));
     let first = |sink: &mut dyn SignalSink<f64, 1>| sink.signal("a", &Vector1::new(3.0));
     assert!(!traj.push(at(0.5), first));
-    assert!(traj.push(at(0.5), both));
-    assert_eq!(traj.signal_at("b", 1), Some(&Vector1::new(2.0)));
+    let again = |sink: &mut dyn SignalSink<f64, 1>| {
+        sink.signal("a", &Vector1::new(3.0));
+        sink.signal("b", &Vector1::new(4.0));
+    };
+    assert!(traj.push(at(0.5), again));
+    assert!(!traj.is_empty());
     assert_eq!(traj.len(), 2);
+    assert_eq!(traj.times().collect::<Vec<_>>(), [0.0, 0.5]);
+    assert_eq!(traj.last(), Some(&at(0.5)));
+    let second = traj.get(1).unwrap();
+    assert_eq!(second.signal("a"), Some(&Vector1::new(3.0)));
+    assert_eq!(second.signal("b"), Some(&Vector1::new(4.0)));
+    assert!(traj.get(2).is_none());
 }
