@@ -578,33 +578,29 @@ fn within<T: Send + 'static>(secs: u64, f: impl FnOnce() -> T + Send + 'static) 
         .expect("the load did not return in time (or panicked)")
 }
 
-/// Each construct the pre-parse depth scan skips (comments, CDATA, processing
-/// instructions, declarations with and without an internal subset, end tags, quoted `>`),
-/// then one level too deep: the load returns, with the depth error on the deep line. And
-/// the scan for an unknown joint type (after urdf-rs rejects the document) returns.
+/// A document holding every construct the pre-parse depth scan skips, each with a `<a>`
+/// inside (a declaration's internal subset, a processing instruction, a comment, CDATA, a
+/// quoted attribute value) and an end tag, then one level too deep: the load returns, with
+/// the depth error on the deep line; one level less passes the scan (any `<a>` counted
+/// would not). And the scan for an unknown joint type (after urdf-rs rejects the document)
+/// returns.
 #[test]
 fn every_scan_of_the_raw_text_ends() {
     use slidemode::dynamics::MAX_URDF_DEPTH;
-    for piece in [
-        "<!-- c -->",
-        "<![CDATA[ d ]]>",
-        "<?pi x?>",
-        "<!DOCTYPE r [<!ELEMENT a ANY>]>",
-        "<!DOCTYPE r>",
-        "</x>",
-        "<a x='>'/>",
-    ] {
-        // 65 levels: one too deep even after `</x>` has closed the robot.
-        let xml = format!(
-            "<robot name=\"r\">\n{piece}\n{}",
-            "<a>".repeat(MAX_URDF_DEPTH + 1)
-        );
-        let e = within(20, move || load_urdf_str(&xml, FILE)).unwrap_err();
-        assert!(
-            matches!(e, UrdfError::TooDeep { line: 3, .. }),
-            "{piece}: {e}"
-        );
-    }
+    let doc = |levels: usize| {
+        format!(
+            "<!DOCTYPE r [<!ENTITY e \"<a>\">]><?pi <a>?>\n<robot name=\"r\"><!-- <a> -->\
+             <![CDATA[<a>]]>\n<a x='<a>'/></x>\n{}",
+            "<a>".repeat(levels)
+        )
+    };
+    let too_deep = doc(MAX_URDF_DEPTH + 1);
+    let e = within(20, move || load_urdf_str(&too_deep, FILE)).unwrap_err();
+    assert!(matches!(e, UrdfError::TooDeep { line: 4, .. }), "{e}");
+    // At the limit the scan lets it through (urdf-rs then refuses the broken document).
+    let at_limit = doc(MAX_URDF_DEPTH);
+    let e = within(20, move || load_urdf_str(&at_limit, FILE)).unwrap_err();
+    assert!(!matches!(e, UrdfError::TooDeep { .. }), "{e}");
     let xml = robot(&[
         "<link name=\"base\"/>".into(),
         link("l1"),
