@@ -666,6 +666,34 @@ fn the_step_size_survives_a_shortened_final_step() {
     assert_eq!((dp.stats().accepted, dp.stats().rejected), (4, 0));
 }
 
+/// ...but a shortened final step whose error asks for a smaller step does shrink it. On
+/// ẏ = t⁴ the 5th-order solution is exact and the embedded 4th-order one misses by
+/// h·Σ eᵢ·(t + cᵢh)⁴ = h⁵·Σ eᵢcᵢ⁴ = (71/270000)·h⁵ at every t (Σ eᵢcᵢᵏ = 0 for k ≤ 3;
+/// eᵢ, cᵢ from Dormand & Prince's Table 2). With atol = (71/270000)/0.9 (rtol ≈ 0) a step
+/// of 1 has error norm 0.9: accepted, with factor 0.9·0.9^(−1/5) ≈ 0.919. From h = 2,
+/// [0, 1] is one shortened step that leaves h ≈ 0.919, so [1, 2] takes two steps (0.919,
+/// whose norm 0.9·0.919⁵ ≈ 0.59 keeps h, then the remaining 0.081); a kept h = 2 would
+/// take one.
+#[test]
+fn a_shortened_final_step_that_needs_a_smaller_step_shrinks_it() {
+    let tol = Tolerances {
+        rtol: 1e-300,
+        atol: 71.0 / 270000.0 / 0.9,
+        initial_step: 2.0,
+        min_step: 1e-6,
+        max_step: 10.0,
+    };
+    let mut quartic = |t: f64, _: &SVector<f64, 1>| Ok::<_, ()>(SVector::<f64, 1>::new(t.powi(4)));
+    let mut dp = DormandPrince::new(tol).unwrap();
+    let y = dp
+        .advance(&mut quartic, 0.0, SVector::<f64, 1>::zeros(), 1.0)
+        .unwrap();
+    assert!((y[0] - 0.2).abs() < 1e-15, "{y}");
+    assert_eq!((dp.stats().accepted, dp.stats().rejected), (1, 0));
+    let y = dp.advance(&mut quartic, 1.0, y, 2.0).unwrap();
+    assert!((y[0] - 6.4).abs() < 1e-14, "{y}");
+    assert_eq!((dp.stats().accepted, dp.stats().rejected), (3, 0));
+}
 /// Rejected steps count, towards the stats and the step limit: ẏ = 1 is undefined (NaN)
 /// past t = 0.3, so from h = 1 on [0, 1] the first try is rejected (its factor is the
 /// smallest, 0.2) and h = 0.2 = `min_step` is still allowed: accepted, to t = 0.2, h = 1;

@@ -194,8 +194,13 @@ impl<T: Real, const N: usize> Trajectory<T, N> {
 }
 
 impl<T: Real, const N: usize> Default for Trajectory<T, N> {
+    /// An empty trajectory with no room reserved.
     fn default() -> Self {
-        Self::with_capacity(0, 0)
+        Self {
+            samples: Vec::new(),
+            signal_names: Vec::new(),
+            signal_values: Vec::new(),
+        }
     }
 }
 
