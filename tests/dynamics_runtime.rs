@@ -341,3 +341,27 @@ fn non_finite_inputs_are_typed_errors_on_both_paths() {
     );
     assert!(slidemode::dynamics::rnea(&fixed, &badv, &okv, &okv)[0].is_nan());
 }
+
+/// Two chains are equal exactly when their bodies, gravity and joint-friction setting are:
+/// each one differing alone makes them unequal, on both storages.
+#[test]
+fn chains_are_equal_exactly_when_bodies_gravity_and_friction_are() {
+    let d = description("twolink_armature");
+    let chain = DynamicChain::from_description(&d).unwrap();
+    assert_eq!(chain, DynamicChain::from_description(&d).unwrap());
+    let mut heavier = d.clone();
+    heavier.bodies[1].inertial.mass *= 2.0;
+    assert_ne!(chain, DynamicChain::from_description(&heavier).unwrap());
+    let lunar = chain
+        .clone()
+        .with_gravity(nalgebra::Vector3::new(0.0, 0.0, -1.62))
+        .unwrap();
+    assert_ne!(chain, lunar);
+    let toggled = chain
+        .clone()
+        .with_joint_friction(!chain.joint_friction_enabled());
+    assert_ne!(chain, toggled);
+    let fixed = SerialChain::<f64, 2>::from_description(&d).unwrap();
+    assert_eq!(fixed, chain.to_fixed::<2>().unwrap());
+    assert_ne!(fixed, lunar.to_fixed::<2>().unwrap());
+}
