@@ -365,3 +365,27 @@ fn chains_are_equal_exactly_when_bodies_gravity_and_friction_are() {
     assert_eq!(fixed, chain.to_fixed::<2>().unwrap());
     assert_ne!(fixed, lunar.to_fixed::<2>().unwrap());
 }
+
+/// The debug form (written by hand: the storage is generic) shows every field, whatever
+/// the storage.
+#[test]
+fn a_chain_debug_form_shows_its_fields() {
+    let chain = DynamicChain::<f64>::from_description(&description("twolink_armature")).unwrap();
+    let with_friction = chain.clone().with_joint_friction(true);
+    let fixed = with_friction.to_fixed::<2>().unwrap();
+    for (text, enabled) in [
+        (format!("{chain:?}"), false),
+        (format!("{with_friction:?}"), true),
+        (format!("{fixed:?}"), true),
+    ] {
+        assert!(
+            text.starts_with("Chain { bodies: [Body { parent: None"),
+            "{text}"
+        );
+        assert!(text.contains("gravity: [[0.0, -9.8, 0.0]]"), "{text}");
+        assert!(
+            text.ends_with(&format!("friction_in_model: {enabled} }}")),
+            "{text}"
+        );
+    }
+}
