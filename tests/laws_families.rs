@@ -69,6 +69,10 @@ fn power_rate_by_hand() {
     assert_relative_eq!(t, 1.0 + 0.25 * (3.5f64 / 1.5).ln(), max_relative = 1e-8);
     assert!(law.is_continuous());
     assert!(!power(0.2).is_continuous());
+    // The claim starts above α = 2/9 (what the continuity test resolves), not at it.
+    assert!(!power(2.0 / 9.0).is_continuous());
+    // With no gain nothing reaches: no bound (not |s0|^{1−α}/0 = ∞).
+    assert_eq!(law.reaching_time_bound(0.0, 4.0, 0.0, 0.0), None);
 }
 
 fn layer(phi: f64, k: f64) -> BoundaryLayerReachingLaw<f64> {

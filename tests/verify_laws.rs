@@ -3,7 +3,7 @@
 use nalgebra::SVector;
 use proptest::prelude::*;
 use slidemode::laws::{
-    ConstantRateReachingLaw, ExponentialReachingLaw, ModifiedReachingLaw,
+    AnyReachingLaw, ConstantRateReachingLaw, ExponentialReachingLaw, ModifiedReachingLaw,
     ModifiedReachingLawParams, NerlParams, NerlVariant, NewExponentialReachingLaw,
     NovelReachingLaw, NrlMeasure, NrlParams, ReachingContext, ReachingLaw, Switching, sign,
 };
@@ -647,4 +647,125 @@ fn the_decrease_tolerance_by_hand() {
     assert_eq!(c.property, Property::LyapunovDecrease, "{c}");
     assert_eq!(c.measured.1, -4.5);
     assert!((c.bound - -(1.5 + 1e-9) * 3.0).abs() < 1e-15, "{c}");
+}
+
+/// |a − b| ≤ rel·|b|.
+fn close(a: f64, b: f64, rel: f64) -> bool {
+    (a - b).abs() <= rel * b.abs()
+}
+
+/// The constant-rate law's claims (Gao & Hung 1993) by hand, K = 2: with sgn, band 0 and
+/// t = (|s0| − ε)/(K − δ) for δ < K, nothing for δ ≥ K; with tanh(4s) the band
+/// artanh(δ/K)/4, with sat(s/0.25) the band 0.25·δ/K.
+#[test]
+fn the_constant_rate_guarantee_by_hand() {
+    let sgn = ConstantRateReachingLaw::new(Switching::Sign).unwrap();
+    assert!(!sgn.is_continuous());
+    assert_eq!(sgn.band(2.0, 0.5), Some(0.0));
+    assert_eq!(sgn.band(2.0, 2.0), None);
+    assert!(close(
+        sgn.reaching_time_bound(2.0, 3.0, 0.5, 0.1).unwrap(),
+        2.9 / 1.5,
+        1e-15
+    ));
+    // A negative ε counts as 0; an |s0| already inside ε takes no time.
+    assert!(close(
+        sgn.reaching_time_bound(2.0, -3.0, 0.5, -1.0).unwrap(),
+        2.0,
+        1e-15
+    ));
+    assert_eq!(sgn.reaching_time_bound(2.0, 0.05, 0.5, 0.1), Some(0.0));
+    assert_eq!(sgn.reaching_time_bound(2.0, 3.0, 2.0, 0.0), None);
+    let tanh = ConstantRateReachingLaw::new(Switching::tanh(4.0).unwrap()).unwrap();
+    assert!(tanh.is_continuous());
+    assert!(close(
+        tanh.band(2.0, 1.0).unwrap(),
+        0.5f64.atanh() / 4.0,
+        1e-15
+    ));
+    assert_eq!(tanh.band(2.0, 2.0), None);
+    let sat = ConstantRateReachingLaw::new(Switching::saturation(0.25).unwrap()).unwrap();
+    assert!(close(sat.band(2.0, 1.0).unwrap(), 0.125, 1e-15));
+    // The enum forwards the claims of the law it holds.
+    assert!(!AnyReachingLaw::ConstantRate(sgn).is_continuous());
+    assert!(AnyReachingLaw::ConstantRate(tanh).is_continuous());
+}
+
+/// The exponential law's claims by hand, k = 2, K = 1, sgn: band max(0, (δ − K)/k) and
+/// t = (1/k) ln((k|s0| + K − δ)/(kε + K − δ)), nothing when kε + K − δ ≤ 0.
+#[test]
+fn the_exponential_guarantee_by_hand() {
+    let sgn = ExponentialReachingLaw::new(2.0, Switching::Sign).unwrap();
+    assert!(!sgn.is_continuous());
+    assert_eq!(sgn.band(1.0, 3.0), Some(1.0));
+    assert_eq!(sgn.band(1.0, 0.5), Some(0.0));
+    let t = sgn.reaching_time_bound(1.0, -3.0, 0.5, 0.2).unwrap();
+    assert!(close(t, (6.5f64 / 0.9).ln() / 2.0, 1e-15), "{t}");
+    assert_eq!(sgn.reaching_time_bound(1.0, 0.1, 0.5, 0.2), Some(0.0));
+    // ε at the band (kε + K − δ = 0) and below it: no bound.
+    assert_eq!(sgn.reaching_time_bound(1.0, 3.0, 3.0, 1.0), None);
+    assert_eq!(sgn.reaching_time_bound(1.0, 3.0, 3.0, 0.5), None);
+    let tanh = ExponentialReachingLaw::new(2.0, Switching::tanh(4.0).unwrap()).unwrap();
+    assert!(tanh.is_continuous());
+}
+
+/// The NERL and the modified law claim continuity exactly when their switching is
+/// continuous.
+#[test]
+fn nerl_and_modified_claim_continuity_with_a_continuous_switching() {
+    for (sw, continuous) in [
+        (Switching::Sign, false),
+        (Switching::tanh(4.0).unwrap(), true),
+    ] {
+        let nerl = NewExponentialReachingLaw::new(NerlParams {
+            delta: 0.5,
+            epsilon: 1.0,
+            p: 1.0,
+            variant: NerlVariant::Original,
+            switching: sw,
+        })
+        .unwrap();
+        assert_eq!(nerl.is_continuous(), continuous, "{sw:?}");
+        assert_eq!(paper_law(sw).is_continuous(), continuous, "{sw:?}");
+    }
+}
+
+/// The NRL's claims (Eq. 31) by hand, k3 = 5, p = 2, K = 2: g(x) = 5x, plus 2x² when
+/// X = |s|. With X = ‖e1‖: band δ/k3 and t = (1/k3) ln((k3|s0| − δ)/(k3ε − δ)). With X = |s|
+/// and sgn: g(x) = 3 at x = 1/2 (the band for δ = 3), and the time is
+/// ∫_ε^{s0} dx/(2x² + 5x − δ) = (1/√(25 + 8δ)) ln((x − r1)/(x − r2)) between the bounds,
+/// r1,2 = (−5 ± √(25 + 8δ))/4.
+#[test]
+fn the_nrl_guarantee_by_hand() {
+    let nrl = |measure, switching| {
+        NovelReachingLaw::new(NrlParams {
+            k3: 5.0,
+            power: 2.0,
+            measure,
+            switching,
+        })
+        .unwrap()
+    };
+    let errors = nrl(NrlMeasure::PositionErrorNorm, Switching::Sign);
+    let sliding = nrl(NrlMeasure::SlidingVariable, Switching::Sign);
+    assert!(!errors.is_continuous());
+    assert!(sliding.is_continuous());
+    assert!(nrl(NrlMeasure::PositionErrorNorm, Switching::tanh(4.0).unwrap()).is_continuous());
+    assert!(close(errors.reaching_speed(2.0, 0.5), 2.5, 1e-15));
+    assert!(close(sliding.reaching_speed(2.0, 0.5), 3.0, 1e-15));
+    assert!(close(errors.band(2.0, 1.0).unwrap(), 0.2, 1e-15));
+    assert!(close(sliding.band(2.0, 3.0).unwrap(), 0.5, 1e-15));
+    let t = errors.reaching_time_bound(2.0, 2.0, 1.0, 0.5).unwrap();
+    assert!(close(t, 6f64.ln() / 5.0, 1e-15), "{t}");
+    assert_eq!(errors.reaching_time_bound(2.0, 2.0, 1.0, 0.2), None);
+    assert_eq!(errors.reaching_time_bound(2.0, 0.1, 1.0, 0.2), Some(0.0));
+    let root = 33f64.sqrt();
+    let (r1, r2) = ((-5.0 + root) / 4.0, (-5.0 - root) / 4.0);
+    let f = |x: f64| ((x - r1) / (x - r2)).ln() / root;
+    let t = sliding.reaching_time_bound(2.0, 2.0, 1.0, 0.5).unwrap();
+    assert!(
+        close(t, f(2.0) - f(0.5), 1e-9),
+        "{t} vs {}",
+        f(2.0) - f(0.5)
+    );
 }
