@@ -93,9 +93,15 @@ fn boundary_layer_by_hand() {
         });
         assert_relative_eq!(reg[0], y, max_relative = 1e-15);
     }
-    // Bands: δ = 1 < K: Φδ/(K + kΦ) = 0.5/2.5 = 0.2; δ = 3 ≥ K: (3 − 2)/1 = 1; k = 0: none.
+    // Bands: δ = 1 < K + kΦ = 2.5: Φδ/(K + kΦ) = 0.5/2.5 = 0.2; δ = 3 ≥ 2.5: (3 − 2)/1 = 1;
+    // k = 0: none.
     assert_relative_eq!(law.band(2.0, 1.0).unwrap(), 0.2, max_relative = 1e-15);
     assert_relative_eq!(law.band(2.0, 3.0).unwrap(), 1.0, max_relative = 1e-15);
+    // K ≤ δ < K + kΦ: the root is still inside the layer, g(0.45) = 2·0.9 + 0.45 = 2.25
+    // (not (δ − K)/k = 0.25, where g = 1.25 < δ); at δ = K + kΦ both forms give Φ.
+    assert_relative_eq!(law.band(2.0, 2.25).unwrap(), 0.45, max_relative = 1e-15);
+    assert_relative_eq!(law.band(2.0, 2.0).unwrap(), 0.4, max_relative = 1e-15);
+    assert_relative_eq!(law.band(2.0, 2.5).unwrap(), 0.5, max_relative = 1e-15);
     assert_eq!(layer(0.5, 0.0).band(2.0, 3.0), None);
     assert_relative_eq!(
         layer(0.5, 0.0).band(2.0, 1.0).unwrap(),
@@ -119,6 +125,16 @@ fn boundary_layer_by_hand() {
     // Start inside the layer: only the inner piece, 0.2 ln((5·0.4 − 1)/(1.5 − 1)) = 0.2 ln 2.
     let t_in = law.reaching_time_bound(2.0, 0.4, 1.0, 0.3).unwrap();
     assert_relative_eq!(t_in, 0.2 * 2f64.ln(), max_relative = 1e-14);
+    // δ = 2.25 (band 0.45), from 2 to 0.48: outside ln((2 − 0.25)/(0.5 − 0.25)) = ln 7,
+    // inside 0.2 ln((2.5 − 2.25)/(2.4 − 2.25)) = 0.2 ln(5/3). To 0.3, inside the band: no
+    // claim (not a negative time from the inside piece's ln of two negative numbers).
+    let t_wide = law.reaching_time_bound(2.0, 2.0, 2.25, 0.48).unwrap();
+    assert_relative_eq!(
+        t_wide,
+        7f64.ln() + 0.2 * (5f64 / 3.0).ln(),
+        max_relative = 1e-14
+    );
+    assert_eq!(law.reaching_time_bound(2.0, 0.35, 2.25, 0.3), None);
     // ε at or inside the band: no claim; |s0| ≤ ε: 0.
     assert_eq!(law.reaching_time_bound(2.0, 2.0, 1.0, 0.2), None);
     assert_eq!(law.reaching_time_bound(2.0, 0.1, 1.0, 0.3), Some(0.0));

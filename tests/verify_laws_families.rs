@@ -63,6 +63,26 @@ fn boundary_layer_meets_its_guarantee() {
     }
 }
 
+/// Disturbances past the gain (K ≤ δ < K + kΦ: the default config keeps δ ≤ 0.9K), where
+/// the band is still inside the layer: with K ∈ [1, 2], Φ = 0.5, k = 2 every δ = ρK with
+/// ρ ∈ [1, 1.5] is in that range.
+#[test]
+fn boundary_layer_meets_its_guarantee_past_its_gain() {
+    let law = layer(0.5, 2.0);
+    let config = ReachingCheckConfig {
+        gain: (1.0, 2.0),
+        disturbance_ratio: (1.0, 1.5),
+        ..ReachingCheckConfig::default()
+    };
+    let report =
+        check_reaching_law::<_, _, 2>(&law, &law, &config).unwrap_or_else(|e| panic!("{e}"));
+    assert!(
+        report
+            .tally(Property::ReachingTime)
+            .is_some_and(|t| t.evaluations > 0)
+    );
+}
+
 /// Claims the power-rate law rejects δ exactly (band 0) instead of (δ/K)^{1/α}.
 struct NarrowBand(PowerRateReachingLaw<f64>);
 impl ReachingLaw<f64, 2> for NarrowBand {

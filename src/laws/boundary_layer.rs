@@ -19,8 +19,8 @@ pub struct BoundaryLayerParams<T> {
 /// 38(2), 1983), which replaces sgn(s) by sat(s/Φ) inside the layer |s| ≤ Φ.
 ///
 /// K is the switching gain from the adaptation. With |F̃| ≤ δ the law reaches the band
-/// b = Φδ/(K + kΦ) when δ < K, b = (δ − K)/k when δ ≥ K and k > 0, and claims nothing
-/// otherwise: g(x) = K min(x/Φ, 1) + k x exceeds δ exactly for x > b (worked out in the
+/// b = Φδ/(K + kΦ) when δ < K + kΦ, b = (δ − K)/k when δ ≥ K + kΦ and k > 0, and claims
+/// nothing otherwise: g(x) = K min(x/Φ, 1) + k x exceeds δ exactly for x > b (worked out in the
 /// `verify` guarantee, which also gives the closed-form reaching time).
 ///
 /// Assumption: Γ = ∂s/∂e2 > 0; inside the layer the law is linear (a first-order filter

@@ -43,8 +43,8 @@ impl<T: Real> ReachingGuarantee<T> for PowerRateReachingLaw<T> {
 /// Boundary layer ṡ = −K sat(s/Φ) − k s (Slotine & Sastry 1983): g(x) = K min(x/Φ, 1) + kx.
 ///
 /// Band (g nondecreasing, g(b) = δ): with a = K/Φ + k the slope inside the layer,
-/// b = δ/a = Φδ/(K + kΦ) when δ < K (b < Φ); b = (δ − K)/k when δ ≥ K and k > 0; no
-/// claim when δ ≥ K and k = 0.
+/// b = δ/a = Φδ/(K + kΦ) when δ < K + kΦ = g(Φ) (so b < Φ); b = (δ − K)/k (≥ Φ) when
+/// δ ≥ K + kΦ and k > 0; no claim when δ ≥ K and k = 0 (g never exceeds K).
 ///
 /// Time, from d|s|/dt ≤ −(g(|s|) − δ), in two pieces: outside the layer (x > Φ)
 /// ∫dx/(K + kx − δ) = (1/k) ln((k x0 + K − δ)/(k x1 + K − δ)) ((x0 − x1)/(K − δ) when
@@ -60,8 +60,10 @@ impl<T: Real> ReachingGuarantee<T> for BoundaryLayerReachingLaw<T> {
 
     fn band(&self, gain: T, delta: T) -> Option<T> {
         let p = self.params();
-        if delta < gain {
-            Some(p.phi * delta / (gain + p.k * p.phi))
+        // g(Φ) = K + kΦ: below it the root of g = δ is inside the layer.
+        let at_layer_edge = gain + p.k * p.phi;
+        if delta < at_layer_edge {
+            Some(p.phi * delta / at_layer_edge)
         } else if p.k > T::zero() {
             Some((delta - gain) / p.k)
         } else {
