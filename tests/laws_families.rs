@@ -102,6 +102,13 @@ fn boundary_layer_by_hand() {
     assert_relative_eq!(law.band(2.0, 2.25).unwrap(), 0.45, max_relative = 1e-15);
     assert_relative_eq!(law.band(2.0, 2.0).unwrap(), 0.4, max_relative = 1e-15);
     assert_relative_eq!(law.band(2.0, 2.5).unwrap(), 0.5, max_relative = 1e-15);
+    // Past the layer with k = 2: (δ − K)/k = (5 − 2)/2.
+    assert_relative_eq!(
+        layer(0.5, 2.0).band(2.0, 5.0).unwrap(),
+        1.5,
+        max_relative = 1e-15
+    );
+    assert!(law.is_continuous() && layer(0.5, 0.0).is_continuous());
     assert_eq!(layer(0.5, 0.0).band(2.0, 3.0), None);
     assert_relative_eq!(
         layer(0.5, 0.0).band(2.0, 1.0).unwrap(),
@@ -135,8 +142,13 @@ fn boundary_layer_by_hand() {
         max_relative = 1e-14
     );
     assert_eq!(law.reaching_time_bound(2.0, 0.35, 2.25, 0.3), None);
-    // ε at or inside the band: no claim; |s0| ≤ ε: 0.
+    // ε at or inside the band: no claim; |s0| ≤ ε: 0. At ε = b the in-layer integral
+    // diverges (a·b = δ); with K = 1, Φ = 0.3, k = 1, δ = 0.7, a·b − δ rounds to 1.1e-16,
+    // so it is the comparison with the band, not an infinity, that refuses.
     assert_eq!(law.reaching_time_bound(2.0, 2.0, 1.0, 0.2), None);
+    let narrow = layer(0.3, 1.0);
+    let b = narrow.band(1.0, 0.7).unwrap();
+    assert_eq!(narrow.reaching_time_bound(1.0, 2.0, 0.7, b), None);
     assert_eq!(law.reaching_time_bound(2.0, 0.1, 1.0, 0.3), Some(0.0));
 }
 
