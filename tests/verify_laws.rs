@@ -769,3 +769,63 @@ fn the_nrl_guarantee_by_hand() {
         f(2.0) - f(0.5)
     );
 }
+
+/// The disturbance signals by hand: sgn(s)·δ, a clamped constant, a clamped sinusoid
+/// −1·sin(2·0.25 + 0.5) = −sin 1, and their descriptions.
+#[test]
+fn the_disturbance_signals_by_hand() {
+    use DisturbanceSignal::*;
+    assert_eq!(Adversarial.fraction(3.0, 0.3), 1.0);
+    assert_eq!(Adversarial.fraction(3.0, -2.0), -1.0);
+    assert_eq!(Constant(0.5).fraction(1.0, 1.0), 0.5);
+    assert_eq!(Constant(-3.0).fraction(1.0, 1.0), -1.0);
+    assert_eq!(Constant(3.0).fraction(1.0, 1.0), 1.0);
+    let wave = Sinusoid {
+        amplitude: -2.0,
+        omega: 2.0,
+        phase: 0.5,
+    };
+    assert_eq!(wave.fraction(0.25, 7.0), -(1f64.sin()));
+    assert_eq!(Adversarial.describe(), "F̃ = δ·sgn(s) (adversarial)");
+    assert_eq!(Constant(0.5).describe(), "F̃ = 0.5000·δ (constant)");
+    let quarter = Sinusoid {
+        amplitude: 0.5,
+        omega: 2.0,
+        phase: std::f64::consts::FRAC_PI_4,
+    };
+    assert_eq!(quarter.describe(), "F̃ = 0.5000·δ·sin(2.0000·t + 0.2500π)");
+}
+
+/// The harness's step policy by hand. ṡ = −s³ from 1: ρ|s|/|ṡ| = ρ/s² but
+/// ρ/|∂ṡ/∂s| = ρ/(3s²) binds, so the step that reaches ε = 1/2 (at t = (1/ε² − 1)/2 = 1.5)
+/// is ρ/(3 s(t_before)²) with s(t) = (1 + 2t)^{−1/2}. ṡ = −s with h_max = 0.1 binding up
+/// to the horizon 0.25: the last step is shortened to land on it, s = e^{−0.25} (to RK4
+/// error, 1.4e-7 in three steps; a step past the horizon gives e^{−0.3}).
+#[test]
+fn the_harness_step_policy_by_hand() {
+    let policy = StepPolicy {
+        max_step: 1.0,
+        max_relative_change: 0.01,
+        max_steps: 100_000,
+    };
+    let ReachOutcome::Reached(r) = simulate_reaching(|_, s| -s * s * s, 1.0, 0.5, 10.0, &policy)
+    else {
+        panic!("ṡ = −s³ reaches 1/2 at t = 1.5");
+    };
+    assert!(r.t_before <= 1.5 && 1.5 <= r.t_after, "{r:?}");
+    let s_before = (1.0 + 2.0 * r.t_before).powf(-0.5);
+    let h = r.t_after - r.t_before;
+    let expected = 0.01 / (3.0 * s_before * s_before);
+    assert!((h - expected).abs() <= 1e-4 * expected, "{h} vs {expected}");
+    let policy = StepPolicy {
+        max_step: 0.1,
+        max_relative_change: 0.5,
+        max_steps: 100,
+    };
+    match simulate_reaching(|_, s| -s, 1.0, 1e-3, 0.25, &policy) {
+        ReachOutcome::NotReached { s } => {
+            assert!((s - (-0.25f64).exp()).abs() < 1e-6, "{s}")
+        }
+        other => panic!("expected no reach by t = 0.25, got {other:?}"),
+    }
+}
