@@ -13,7 +13,10 @@
 #   scripts/mutants.sh recheck GROUP [scoped]  # re-test that group's survivors against the
 #                                            # whole `cargo test --all-features` (or, with
 #                                            # `scoped`, the group's tests again: after
-#                                            # adding tests there, in seconds per mutant)
+#                                            # adding tests there, in seconds per mutant;
+#                                            # with MUTANTS_TARGETS, only those of them: a
+#                                            # middle pass whose survivors a plain `scoped`
+#                                            # recheck then settles)
 #   scripts/mutants.sh summary               # caught / viable per group and per module
 #   scripts/mutants.sh record                # this machine's finished outputs, as committed
 #                                            # records in docs/mutants/ (a few KB each)
@@ -116,7 +119,7 @@ recheck_group() {
     need_group "$g"
     local files tests=(--all-features) names
     mapfile -t files < <(file_args "$g")
-    [ "${2:-}" = scoped ] && mapfile -t tests < <(target_args "$g")
+    [ "${2:-}" = scoped ] && mapfile -t tests < <(target_args "$g" "${MUTANTS_TARGETS:-}")
     mapfile -t names < <(records survivors "$g" | as_re_args)
     [ ${#names[@]} -gt 0 ] || { echo "$g: no survivors to recheck"; return 0; }
     fresh_output "$out"
