@@ -120,6 +120,8 @@ recheck_group() {
     local files tests=(--all-features) names
     mapfile -t files < <(file_args "$g")
     [ "${2:-}" = scoped ] && mapfile -t tests < <(target_args "$g" "${MUTANTS_TARGETS:-}")
+    # A middle pass is recorded apart from the full recheck that may follow on this commit.
+    [ -z "${MUTANTS_TARGETS:-}" ] || out="$out-quick"
     mapfile -t names < <(records survivors "$g" | as_re_args)
     [ ${#names[@]} -gt 0 ] || { echo "$g: no survivors to recheck"; return 0; }
     fresh_output "$out"
