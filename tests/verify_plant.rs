@@ -228,6 +228,20 @@ fn an_asymmetric_or_indefinite_mass_matrix_is_rejected_with_its_entries() {
     let c = mass_matrix_at(&hand([[1.0, 0.0], [0.0, 1e-13]], 1.0), &q).unwrap_err();
     assert_eq!(c.property, Property::MassMatrixPositiveDefinite, "{c}");
     assert_eq!(c.measured.1, 1e-13, "{c}");
+    // A zero pivot before the last: the factorisation stops there and reports 0 (going on
+    // would divide by it).
+    let singular = [[1.0, 1.0, 0.0], [1.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let c = mass_matrix_at(&hand(singular, 1.0), &nalgebra::SVector::zeros()).unwrap_err();
+    assert_eq!(c.measured.1, 0.0, "{c}");
+}
+
+/// Cholesky of [[4, 4, 2], [4, 5, 3], [2, 3, 3]] = L Lᵀ with L = [[2], [2, 1], [1, 1, 1]]:
+/// L₂₁ = (3 − L₂₀L₁₀)/L₁₁ = 1 uses an off-diagonal product that is not 1, so pivots 4, 1, 1.
+#[test]
+fn a_cholesky_with_non_unit_factors_by_hand() {
+    let m = [[4.0, 4.0, 2.0], [4.0, 5.0, 3.0], [2.0, 3.0, 3.0]];
+    let (_, pivot) = mass_matrix_at(&hand(m, 1.0), &nalgebra::SVector::zeros()).unwrap();
+    assert!((pivot - (1.0 - 5e-12)).abs() < 1e-15, "{pivot}");
 }
 
 /// With C = ½Ṁ the skew check passes with slack ≈ its tolerance 1e-6·(1 + max|Ṁ| +
