@@ -211,8 +211,10 @@ mod tests {
         // Never above δ: no claim. The search looks up to x = 2²⁰⁰.
         assert_eq!(monotone_band(|x: f64| x.min(5.0), 5.0), None);
         assert_eq!(monotone_band(|x: f64| x, 2.0_f64.powi(200)), None);
+        // There the bracket [2¹⁹⁹, 2²⁰⁰] is wide in absolute terms: the band is still the
+        // next float above δ, where g exceeds it.
         let b = monotone_band(|x: f64| x, 2.0_f64.powi(199)).unwrap();
-        assert!(close(b, 2.0_f64.powi(199), 1e-15), "{b}");
+        assert!(close(b, 2.0_f64.powi(199), 1e-15) && b > 2.0_f64.powi(199), "{b}");
     }
 
     #[test]
