@@ -210,7 +210,10 @@ fn an_asymmetric_or_indefinite_mass_matrix_is_rejected_with_its_entries() {
     use slidemode::verify::Relation;
     let q = nalgebra::SVector::zeros();
     // Asymmetry at rounding level passes; 1e-9 does not.
-    mass_matrix_at(&hand([[1.0, 0.5], [0.5 + 1e-13, 1.0]], 1.0), &q).unwrap();
+    // Its slack is the tolerance minus the asymmetry: 1e-12 − 1e-13 (to the rounding of
+    // 0.5 + 1e-13).
+    let (symmetry, _) = mass_matrix_at(&hand([[1.0, 0.5], [0.5 + 1e-13, 1.0]], 1.0), &q).unwrap();
+    assert!((symmetry - 9e-13).abs() < 1e-16, "{symmetry}");
     let c = mass_matrix_at(&hand([[1.0, 0.5], [0.5 + 1e-9, 1.0]], 1.0), &q).unwrap_err();
     assert_eq!(c.property, Property::MassMatrixSymmetric, "{c}");
     assert!((c.measured.1 - 1e-9).abs() < 1e-15, "{c}");

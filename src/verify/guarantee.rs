@@ -214,7 +214,10 @@ mod tests {
         // There the bracket [2¹⁹⁹, 2²⁰⁰] is wide in absolute terms: the band is still the
         // next float above δ, where g exceeds it.
         let b = monotone_band(|x: f64| x, 2.0_f64.powi(199)).unwrap();
-        assert!(close(b, 2.0_f64.powi(199), 1e-15) && b > 2.0_f64.powi(199), "{b}");
+        assert!(
+            close(b, 2.0_f64.powi(199), 1e-15) && b > 2.0_f64.powi(199),
+            "{b}"
+        );
     }
 
     #[test]
