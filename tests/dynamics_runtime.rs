@@ -361,6 +361,12 @@ fn chains_are_equal_exactly_when_bodies_gravity_and_friction_are() {
         .clone()
         .with_joint_friction(!chain.joint_friction_enabled());
     assert_ne!(chain, toggled);
+    assert!(!chain.joint_friction_enabled() && toggled.joint_friction_enabled());
+    // Each joint's limits are the description's.
+    for (i, body) in d.bodies.iter().enumerate() {
+        assert_eq!(chain.limits(i), Ok(&body.limits));
+    }
+    assert_ne!(d.bodies[0].limits, Default::default());
     let fixed = SerialChain::<f64, 2>::from_description(&d).unwrap();
     assert_eq!(fixed, chain.to_fixed::<2>().unwrap());
     assert_ne!(fixed, lunar.to_fixed::<2>().unwrap());
