@@ -395,3 +395,31 @@ fn a_chain_debug_form_shows_its_fields() {
         );
     }
 }
+
+/// A forest (a body on the world, and a second root carrying a child): M is block
+/// diagonal and M⁻¹ from the two-sweep algorithm inverts it, on both paths (the second
+/// root's sweep reads its own row, which its child filled).
+#[test]
+fn a_forest_inverts_its_mass_matrix() {
+    let mut d = description("twolink_armature");
+    let mut child = d.bodies[1].clone();
+    child.name = "child".into();
+    child.parent = Some(1);
+    d.bodies[1].parent = None;
+    d.bodies.push(child);
+    let q = [0.3, -0.7, 1.1];
+    let chain = DynamicChain::from_description(&d).unwrap();
+    let mut ws = chain.workspace();
+    let m = chain.crba(&mut ws, &q).unwrap().clone();
+    assert_eq!((m[(0, 1)], m[(0, 2)]), (0.0, 0.0));
+    assert_ne!(m[(1, 2)], 0.0);
+    let minv = chain.inverse_mass_matrix(&mut ws, &q).unwrap().clone();
+    let err = (&minv * &m - nalgebra::DMatrix::<f64>::identity(3, 3)).amax();
+    assert!(err < 1e-12, "|M⁻¹M − 1| = {err:e}");
+    let fixed = SerialChain::<f64, 3>::from_description(&d).unwrap();
+    let qs = SVector::<f64, 3>::from(q);
+    let minv = slidemode::dynamics::inverse_mass_matrix(&fixed, &qs).unwrap();
+    let m = slidemode::dynamics::crba(&fixed, &qs);
+    let err = (minv * m - nalgebra::Matrix3::identity()).amax();
+    assert!(err < 1e-12, "fixed: |M⁻¹M − 1| = {err:e}");
+}
