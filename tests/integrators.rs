@@ -195,7 +195,7 @@ fn a_trajectory_records_by_hand() {
     assert_eq!(traj.len(), 2);
     assert!(traj.signal("s").is_none());
     // Recorded with two signals, so a later sample that sends only the first is refused.
-    let mut traj = Trajectory::<f64, 1>::with_capacity(2, 2);
+    let mut traj = Trajectory::<f64, 1>::with_capacity(3, 2);
     let both = |sink: &mut dyn SignalSink<f64, 1>| {
         sink.signal("a", &Vector1::new(1.0));
         sink.signal("b", &Vector1::new(2.0));
@@ -216,4 +216,14 @@ fn a_trajectory_records_by_hand() {
     assert_eq!(second.signal("a"), Some(&Vector1::new(3.0)));
     assert_eq!(second.signal("b"), Some(&Vector1::new(4.0)));
     assert!(traj.get(2).is_none());
+    // Sample k's signals are values k·2 and k·2 + 1 (at k = 2, unlike k = 1, (k + 1)·2 is
+    // not (k + 1) + 2).
+    let third = |sink: &mut dyn SignalSink<f64, 1>| {
+        sink.signal("a", &Vector1::new(5.0));
+        sink.signal("b", &Vector1::new(6.0));
+    };
+    assert!(traj.push(at(1.0), third));
+    let last = traj.get(2).unwrap();
+    assert_eq!(last.signal("a"), Some(&Vector1::new(5.0)));
+    assert_eq!(last.signal("b"), Some(&Vector1::new(6.0)));
 }
