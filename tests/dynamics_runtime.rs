@@ -398,7 +398,8 @@ fn a_chain_debug_form_shows_its_fields() {
 
 /// A forest (a body on the world, and a second root carrying a child): M is block
 /// diagonal and M⁻¹ from the two-sweep algorithm inverts it, on both paths (the second
-/// root's sweep reads its own row, which its child filled).
+/// root's sweep reads its own row, which its child filled). Its workspace is sized for,
+/// and shows, its 3 DOF.
 #[test]
 fn a_forest_inverts_its_mass_matrix() {
     let mut d = description("twolink_armature");
@@ -410,6 +411,8 @@ fn a_forest_inverts_its_mass_matrix() {
     let q = [0.3, -0.7, 1.1];
     let chain = DynamicChain::from_description(&d).unwrap();
     let mut ws = chain.workspace();
+    assert_eq!(ws.dof(), 3);
+    assert_eq!(format!("{ws:?}"), "Workspace { dof: 3, .. }");
     let m = chain.crba(&mut ws, &q).unwrap().clone();
     assert_eq!((m[(0, 1)], m[(0, 2)]), (0.0, 0.0));
     assert_ne!(m[(1, 2)], 0.0);
