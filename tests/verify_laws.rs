@@ -7,7 +7,9 @@ use slidemode::laws::{
     ModifiedReachingLawParams, NerlParams, NerlVariant, NewExponentialReachingLaw,
     NovelReachingLaw, NrlMeasure, NrlParams, ReachingContext, ReachingLaw, Switching, sign,
 };
-use slidemode::verify::harness::{DisturbanceSignal, ReachOutcome, StepPolicy, simulate_reaching};
+use slidemode::verify::harness::{
+    DisturbanceSignal, Reach, ReachOutcome, StepPolicy, simulate_reaching,
+};
 use slidemode::verify::{
     Counterexample, Property, ReachingCheckConfig, ReachingGuarantee, Relation,
     check_reaching_case, check_reaching_law, integrated_reaching_time, reaching_case, run_cases,
@@ -828,4 +830,24 @@ fn the_harness_step_policy_by_hand() {
         }
         other => panic!("expected no reach by t = 0.25, got {other:?}"),
     }
+    // ṡ = −1 from 1 with h = 0.1 (ρ|s|/|ṡ| ≥ 0.45, no slope): the 6th step crosses ε = 0.45,
+    // and the steps are counted.
+    let ReachOutcome::Reached(r) = simulate_reaching(|_, _| -1.0, 1.0, 0.45, 10.0, &policy) else {
+        panic!("ṡ = −1 reaches 0.45 at t = 0.55");
+    };
+    assert_eq!(r.steps, 6, "{r:?}");
+    assert!(
+        (r.t_before - 0.5).abs() < 1e-12 && (r.t_after - 0.6).abs() < 1e-12,
+        "{r:?}"
+    );
+    // A jump just above s (a difference quotient of −∞) bounds no step: it is skipped, not
+    // read as a step of ρ/∞ = 0 that would never advance.
+    let jump = |_: f64, s: f64| if s > 1.0 { -f64::MAX } else { -1.0 };
+    assert!(
+        matches!(
+            simulate_reaching(jump, 1.0, 0.45, 10.0, &policy),
+            ReachOutcome::Reached(Reach { steps: 6, .. })
+        ),
+        "a jump above s stalled the harness"
+    );
 }
