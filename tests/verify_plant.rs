@@ -231,6 +231,9 @@ fn an_asymmetric_or_indefinite_mass_matrix_is_rejected_with_its_entries() {
     let c = mass_matrix_at(&hand([[1.0, 0.0], [0.0, 1e-13]], 1.0), &q).unwrap_err();
     assert_eq!(c.property, Property::MassMatrixPositiveDefinite, "{c}");
     assert_eq!(c.measured.1, 1e-13, "{c}");
+    // A pivot of exactly the tolerance is refused too: it must be above it.
+    let c = mass_matrix_at(&hand([[1.0, 0.0], [0.0, 1e-12]], 1.0), &q).unwrap_err();
+    assert_eq!((c.measured.1, c.bound), (1e-12, 1e-12), "{c}");
     // A zero pivot before the last: the factorisation stops there and reports 0 (going on
     // would divide by it).
     let singular = [[1.0, 1.0, 0.0], [1.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
