@@ -344,3 +344,81 @@ fn a_run_past_its_step_limit_fails_and_writes_nothing() {
     assert!(err.contains("reached its limit of 50 steps"), "{err}");
     assert!(!out.exists(), "wrote {}", out.display());
 }
+
+/// Runs the binary with `args`: its exit code and stderr.
+fn code_and_stderr(args: &[&std::ffi::OsStr]) -> (Option<i32>, String) {
+    let o = bin().args(args).output().expect("spawn");
+    (
+        o.status.code(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
+
+/// A CSV column that names no signal of the run is the file's mistake: exit 2, the
+/// column and the signals there are named, nothing written.
+#[test]
+fn an_unknown_csv_signal_is_a_usage_error() {
+    let d = scratch("unknown-signal");
+    let f = variant(&d, "x.toml", "\"F_hat\", \"F\"", "\"F_hat\", \"F_bogus\"");
+    let err = fails(&f, &d.join("out"));
+    assert!(err.contains("F_bogus"), "{err}");
+    assert!(err.contains("F_hat"), "the signals there are listed: {err}");
+}
+
+/// `paper --dt` below 1e-5 or not finite is refused before any run, with exit code 2.
+#[test]
+fn a_paper_step_out_of_range_is_refused() {
+    for dt in ["inf", "NaN", "1e-6"] {
+        let out = scratch(&format!("paper-dt-{dt}")).join("out");
+        let (code, err) = code_and_stderr(&[
+            "paper".as_ref(),
+            "--dt".as_ref(),
+            dt.as_ref(),
+            "--out".as_ref(),
+            out.as_os_str(),
+        ]);
+        assert_eq!(code, Some(2), "--dt {dt}: {err}");
+        assert!(err.contains("must be a number of seconds >= 1e-5"), "{err}");
+        assert!(!out.exists(), "--dt {dt} wrote {}", out.display());
+    }
+}
+
+/// Merging what is not one sweep is a usage error (exit 2): a directory without shards,
+/// and shards of two different sweeps.
+#[test]
+fn merging_no_sweep_or_two_sweeps_is_a_usage_error() {
+    let d = scratch("merge-usage");
+    let empty = d.join("empty");
+    std::fs::create_dir_all(&empty).unwrap();
+    let out = d.join("merged");
+    let (code, err) = code_and_stderr(&[
+        "merge".as_ref(),
+        empty.as_os_str(),
+        "--out".as_ref(),
+        out.as_os_str(),
+    ]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("no samples-*.jsonl in"), "{err}");
+
+    for (dir, samples) in [("a", "2"), ("b", "3")] {
+        let (code, err) = code_and_stderr(&[
+            "sweep".as_ref(),
+            repo("scenarios/sweep_small.toml").as_os_str(),
+            "--samples".as_ref(),
+            samples.as_ref(),
+            "--out".as_ref(),
+            d.join(dir).as_os_str(),
+        ]);
+        assert_eq!(code, Some(0), "{err}");
+    }
+    let (code, err) = code_and_stderr(&[
+        "merge".as_ref(),
+        d.join("a").as_os_str(),
+        d.join("b").as_os_str(),
+        "--out".as_ref(),
+        out.as_os_str(),
+    ]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("another sweep"), "{err}");
+    assert!(!out.exists(), "wrote {}", out.display());
+}

@@ -28,20 +28,71 @@ fn lines(dir: &Path) -> BTreeMap<u64, String> {
 }
 
 fn sweep(out: &Path, extra: &[&str]) -> std::process::Command {
+    let mut c = sweep_n(out, SAMPLES);
+    c.args(extra);
+    c
+}
+
+/// `slidemode sweep` of the small scenario, `samples` samples into `out`.
+fn sweep_n(out: &Path, samples: &str) -> std::process::Command {
     let mut c = bin();
     c.arg("sweep")
         .arg(repo("scenarios/sweep_small.toml"))
-        .args(["--samples", SAMPLES])
+        .args(["--samples", samples])
         .arg("--out")
-        .arg(out)
-        .args(extra);
+        .arg(out);
     c
+}
+
+/// The number after `key` in `line` (up to the next space).
+fn number_after(line: &str, key: &str) -> f64 {
+    let rest = &line[line
+        .find(key)
+        .unwrap_or_else(|| panic!("{key:?} in {line}"))
+        + key.len()..];
+    rest.split(' ').next().unwrap().parse().expect(key)
+}
+
+/// The summary line's overhead is (setup + output) / simulation as a percentage, to the
+/// rounding of the printed figures (4 decimals for setup and output, 3 for the rest).
+fn check_overhead(stderr: &str) {
+    let line = stderr
+        .lines()
+        .find(|l| l.contains("summed over threads"))
+        .unwrap_or_else(|| panic!("no summary line in {stderr}"));
+    let sim = number_after(line, "simulation ");
+    let setup = number_after(line, "setup ");
+    let output = number_after(line, "output ");
+    let overhead = number_after(line, "(overhead ");
+    assert!(sim > 0.0 && setup > 0.0, "{line}");
+    let want = 100.0 * (setup + output) / sim;
+    // ±5e-5 on each part, ±5e-4 on sim (relative 5e-4 / sim), ±5e-4 on the printed value.
+    let slack = 100.0 * 1e-4 / sim + want * 5e-4 / sim + 5e-4;
+    assert!(
+        (overhead - want).abs() <= slack,
+        "{overhead} vs {want} ± {slack}: {line}"
+    );
+}
+
+#[test]
+fn a_sample_count_off_the_grid_is_noted() {
+    let d = scratch("off-grid");
+    let o = ok(&mut sweep_n(&d.join("out"), "4"));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("note: 4 samples do not cover the 3-point grid a whole number of times"),
+        "{err}"
+    );
 }
 
 #[test]
 fn three_shards_in_separate_processes_equal_the_unsharded_sweep() {
     let d = scratch("shards");
-    ok(&mut sweep(&d.join("whole"), &[]));
+    let whole_run = ok(&mut sweep(&d.join("whole"), &[]));
+    // 12 samples cover the 3-point grid 4 times: no note.
+    let err = String::from_utf8_lossy(&whole_run.stderr);
+    assert!(!err.contains("note:"), "{err}");
+    check_overhead(&err);
     let children: Vec<_> = (0..3)
         .map(|i| {
             sweep(&d.join(format!("s{i}")), &["--shard", &format!("{i}/3")])

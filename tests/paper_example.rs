@@ -184,6 +184,76 @@ fn csv_stride_lands_on_the_interval() {
     assert_eq!(csv::stride(3e-4, 1e-3), 3);
     // A step longer than the interval keeps every sample.
     assert_eq!(csv::stride(5e-3, 1e-3), 1);
+    // Halfway between strides: round() would give 3, but 3 steps overshoot the interval.
+    assert_eq!(csv::stride(4e-4, 1e-3), 2);
+    // 0.3 / 0.1 = 2.9999999999999996 in floating point: a multiple up to rounding.
+    assert_eq!(csv::stride(0.1, 0.3), 3);
+    // "Up to rounding" is a relative 1e-6 of the stride: 5e-7 of 1000 steps is a multiple,
+    // 5e-6 is not.
+    assert_eq!(csv::stride(1.0, 1000.0 * (1.0 - 5e-7)), 1000);
+    assert_eq!(csv::stride(1.0, 1000.0 * (1.0 - 5e-6)), 999);
+}
+
+/// A trajectory of `n` samples at t = 0, 1, …, n − 1.
+fn counting_trajectory(n: usize) -> slidemode::sim::Trajectory<f64, 2> {
+    let mut traj = slidemode::sim::Trajectory::with_capacity(n, 0);
+    for i in 0..n {
+        let z = nalgebra::Vector2::zeros();
+        let sample = slidemode::sim::Sample {
+            t: i as f64,
+            q: z,
+            qd: z,
+            q_d: z,
+            qd_d: z,
+            u: z,
+        };
+        assert!(traj.push(sample, |_| {}));
+    }
+    traj
+}
+
+/// The times of a CSV's rows.
+fn csv_times(text: &str) -> Vec<f64> {
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some(csv::HEADER));
+    lines
+        .map(|r| r.split(',').next().unwrap().parse().unwrap())
+        .collect()
+}
+
+#[test]
+fn csv_keeps_every_stride_th_sample_and_the_last() {
+    let traj = counting_trajectory(8);
+    assert_eq!(csv_times(&csv::render(&traj, 3)), [0.0, 3.0, 6.0, 7.0]);
+    // The last sample on the stride is not repeated.
+    assert_eq!(csv_times(&csv::render(&traj, 7)), [0.0, 7.0]);
+    assert_eq!(csv_times(&csv::render(&traj, 1)).len(), 8);
+    // A stride of 0 means every sample.
+    assert_eq!(csv_times(&csv::render(&traj, 0)).len(), 8);
+    assert_eq!(csv_times(&csv::render(&counting_trajectory(1), 5)), [0.0]);
+}
+
+#[test]
+fn temporary_names_sit_beside_the_target() {
+    // FNV-1a 64 of "a" is af63dc4c8601ec8c (the published test vector).
+    assert_eq!(
+        output::temp_path(Path::new("/x/y/a"), "tmp").unwrap(),
+        Path::new("/x/y/.a~af63dc4c8601ec8c.slidemode-tmp")
+    );
+    // A bare name's parent is the current directory.
+    assert_eq!(
+        output::temp_path(Path::new("a"), "old").unwrap(),
+        Path::new("./.a~af63dc4c8601ec8c.slidemode-old")
+    );
+    assert_eq!(
+        output::temp_path(Path::new("rel/a"), "tmp").unwrap(),
+        Path::new("rel/.a~af63dc4c8601ec8c.slidemode-tmp")
+    );
+    // Another name, another hash: FNV-1a 64 of "foobar" is 85944171f73967e8.
+    assert_eq!(
+        output::temp_path(Path::new("/foobar"), "tmp").unwrap(),
+        Path::new("/.foobar~85944171f73967e8.slidemode-tmp")
+    );
 }
 
 #[test]
@@ -272,14 +342,30 @@ fn end_to_end_at_a_coarse_step() {
         assert!(svg.contains("<polyline"), "{file} has no line");
     }
 
+    assert_eq!(json["config"]["csv_interval"], 1e-3);
+
     // A second run replaces the first completely, and a diverging one leaves it alone.
+    // At h = 0.5 ms the CSVs keep every second step: results.json states that interval,
+    // and the rows are that far apart.
     fs::write(out.join("stale.txt"), b"old").unwrap();
     app::run(&cli::Args {
         out: out.clone(),
-        dt: 1e-3,
+        dt: 5e-4,
     })
     .unwrap();
     assert!(!out.join("stale.txt").exists());
+    let json: serde_json::Value =
+        serde_json::from_slice(&fs::read(out.join("results.json")).unwrap()).unwrap();
+    assert_eq!(json["config"]["step"], 5e-4);
+    assert_eq!(json["config"]["csv_interval"], 1e-3);
+    let text = fs::read_to_string(out.join("proposed.csv")).unwrap();
+    let times: Vec<f64> = text
+        .lines()
+        .skip(1)
+        .map(|r| r.split(',').next().unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(times.len(), 20_001);
+    assert!((times[1] - times[0] - 1e-3).abs() < 1e-12, "{times:?}");
     let before = fs::read(out.join("results.json")).unwrap();
     let e = app::run(&cli::Args {
         out: out.clone(),
@@ -309,4 +395,19 @@ fn a_step_that_would_take_zero_steps_is_refused_and_writes_nothing() {
     assert!(err.to_string().contains("t_final / step"), "{err}");
     assert!(!out.exists());
     assert!(entries(&root).is_empty());
+}
+
+/// A target below a regular file cannot be inspected (ENOTDIR, not "absent"): both checks
+/// say so rather than clearing it for writing.
+#[test]
+fn a_target_below_a_file_is_refused() {
+    let root = scratch("below_a_file");
+    fs::write(root.join("f"), b"x").unwrap();
+    let target = root.join("f").join("out");
+    let want = format!("cannot inspect {}: ", target.display());
+    let e = output::check_file_target(&target, &[]).unwrap_err();
+    assert!(e.to_string().starts_with(&want), "{e}");
+    let e = output::check_replaceable(&target, "results.json", &[]).unwrap_err();
+    assert!(e.to_string().starts_with(&want), "{e}");
+    assert_eq!(fs::read(root.join("f")).unwrap(), b"x");
 }
