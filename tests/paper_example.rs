@@ -130,6 +130,30 @@ fn output_directory_is_complete_or_absent() {
     assert_eq!(entries(&target), ["b.csv", "results.json"]);
     assert_eq!(entries(&root), ["out"]);
 
+    // A copy moved aside by a run killed after its rename completed: the target is there,
+    // so the copy is stale and removed, not put back over it.
+    let old = output::temp_path(&target, "old").unwrap();
+    fs::create_dir(&old).unwrap();
+    fs::write(old.join("results.json"), b"older").unwrap();
+    output::write_dir_atomically(
+        &target,
+        "results.json",
+        &[],
+        fill_ok(&["results.json", "b.csv"]),
+    )
+    .unwrap();
+    assert_eq!(entries(&target), ["b.csv", "results.json"]);
+    assert_eq!(entries(&root), ["out"]);
+    // A stray file of that name, with no target, is removed too (only a directory is an
+    // output to restore).
+    let fresh = root.join("fresh");
+    let stray = output::temp_path(&fresh, "old").unwrap();
+    fs::write(&stray, b"stray").unwrap();
+    output::write_dir_atomically(&fresh, "results.json", &[], fill_ok(&["results.json"])).unwrap();
+    assert_eq!(entries(&fresh), ["results.json"]);
+    fs::remove_dir_all(&fresh).unwrap();
+    assert_eq!(entries(&root), ["out"]);
+
     // A failing fill leaves the earlier output as it was and no temporary directory.
     let fail = |dir: &Path| -> Result<(), TestError> {
         output::write_file(dir, "results.json", b"partial")?;
@@ -192,6 +216,29 @@ fn csv_stride_lands_on_the_interval() {
     // 5e-6 is not.
     assert_eq!(csv::stride(1.0, 1000.0 * (1.0 - 5e-7)), 1000);
     assert_eq!(csv::stride(1.0, 1000.0 * (1.0 - 5e-6)), 999);
+}
+
+/// The points of every `<polyline>` in `svg` stroked in `colour` (`#RRGGBB`).
+fn polylines(svg: &str, colour: &str) -> Vec<Vec<(f64, f64)>> {
+    svg.split("<polyline")
+        .skip(1)
+        .filter(|l| l.contains(&format!("stroke=\"{colour}\"")))
+        .map(|l| {
+            let pts = l
+                .split("points=\"")
+                .nth(1)
+                .unwrap()
+                .split('"')
+                .next()
+                .unwrap();
+            pts.split_whitespace()
+                .map(|p| {
+                    let (x, y) = p.split_once(',').unwrap();
+                    (x.parse().unwrap(), y.parse().unwrap())
+                })
+                .collect()
+        })
+        .collect()
 }
 
 /// A trajectory of `n` samples at t = 0, 1, …, n − 1.
@@ -340,6 +387,29 @@ fn end_to_end_at_a_coarse_step() {
         assert!(svg.starts_with("<svg"), "{file}");
         assert!(svg.contains(&format!("Fig. {n}.")), "{file}");
         assert!(svg.contains("<polyline"), "{file} has no line");
+        // Each method in its colour, as its min/max envelope: between one and two points
+        // per time bucket, and not flat.
+        let methods: &[&str] = match n {
+            3..=6 => &["#1F77B4"],
+            7..=9 => &["#1F77B4", "#FF7F0E", "#2CA02C"],
+            _ => &["#1F77B4", "#9467BD"],
+        };
+        for colour in methods {
+            let lines = polylines(&svg, colour);
+            let longest = lines
+                .iter()
+                .max_by_key(|l| l.len())
+                .unwrap_or_else(|| panic!("{file}: no line in {colour}"));
+            assert!(
+                (plots::BUCKETS..=2 * plots::BUCKETS + 2).contains(&longest.len()),
+                "{file}: {colour} has {} points",
+                longest.len()
+            );
+            assert!(
+                longest.iter().any(|p| p.1 != longest[0].1),
+                "{file}: {colour} is flat"
+            );
+        }
     }
 
     assert_eq!(json["config"]["csv_interval"], 1e-3);
