@@ -113,6 +113,37 @@ fn a_run_writes_results_csv_and_every_plot() {
     );
     // 5 s at 10 ms rows: 501 rows plus the header.
     assert_eq!(csv.lines().count(), 502);
+    let rows: Vec<Vec<f64>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().expect("a number")).collect())
+        .collect();
+    for (k, r) in rows.iter().enumerate() {
+        assert_eq!(r.len(), 17, "row {k}");
+        assert!(r.iter().all(|v| v.is_finite()), "row {k}: {r:?}");
+        assert!(
+            (r[0] - 0.01 * k as f64).abs() < 1e-9,
+            "row {k}: t = {}",
+            r[0]
+        );
+        // e = q − q_d, column by column.
+        for j in 0..2 {
+            assert!(
+                (r[5 + j] - (r[1 + j] - r[3 + j])).abs() < 1e-12,
+                "row {k}: {r:?}"
+            );
+        }
+        // One shared gain.
+        assert_eq!(r[15], r[16], "row {k}");
+    }
+    // The file's q0 and first via-point, then tracking within the settling band at 5 s.
+    assert_eq!(rows[0][1..5], [1.0, 1.5, 1.0, 1.5]);
+    let last = &rows[500];
+    assert!(last[5].abs() < 0.05 && last[6].abs() < 0.05, "{last:?}");
+    assert!(
+        rows.iter().any(|r| r[7] != 0.0 && r[8] != 0.0),
+        "u is applied"
+    );
     for fig in ["q", "e", "u", "s", "F_hat", "K"] {
         let svg = std::fs::read_to_string(dir.join(format!("{fig}.svg"))).expect("svg");
         assert!(

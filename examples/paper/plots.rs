@@ -364,3 +364,113 @@ pub fn write_all(dir: &Path, runs: &Runs) -> Result<Vec<String>, PlotError> {
     }
     Ok(files)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Vector2;
+    use slidemode::sim::Sample;
+
+    /// Samples at the times `t` with q1 = `v`.
+    fn trajectory(points: &[(f64, f64)]) -> Trajectory<f64, 2> {
+        let mut traj = Trajectory::with_capacity(points.len(), 0);
+        for &(t, v) in points {
+            let z = Vector2::zeros();
+            let sample = Sample {
+                t,
+                q: Vector2::new(v, 0.0),
+                qd: z,
+                q_d: z,
+                qd_d: z,
+                u: z,
+            };
+            assert!(traj.push(sample, |_| {}));
+        }
+        traj
+    }
+
+    #[test]
+    fn envelope_keeps_each_buckets_extremes_in_time_order() {
+        // Over [0, 2] s each of the 800 buckets (2.5 ms) holds two samples, at a quarter
+        // and three quarters of it; q1 = +k then −(k + 1) alternate, so a bucket's maximum
+        // comes first, then its minimum.
+        let mut points = Vec::new();
+        for b in 0..BUCKETS {
+            let k = 2.0 * b as f64;
+            points.push(((b as f64 + 0.25) / 400.0, k));
+            points.push(((b as f64 + 0.75) / 400.0, -(k + 1.0)));
+        }
+        let mut want = points.clone();
+        // t = 2 s starts a bucket of its own; later samples are past the window.
+        points.push((2.0, 5.0));
+        want.push((2.0, 5.0));
+        points.push((2.001, 9.0));
+        let traj = trajectory(&points);
+        let env = envelope(&traj, 2.0, |s| s.q[0]);
+        assert_eq!(env.len(), want.len());
+        let first_wrong = env.iter().zip(&want).position(|(a, b)| a != b);
+        assert_eq!(
+            first_wrong,
+            None,
+            "{:?}",
+            first_wrong.map(|i| (env[i], want[i]))
+        );
+
+        // Negated: the minimum comes first, still in time order.
+        let env = envelope(&traj, 2.0, |s| -s.q[0]);
+        assert_eq!(env[2..4], [(1.25 / 400.0, -2.0), (1.75 / 400.0, 3.0)]);
+
+        // Three samples in one bucket: the middle one is neither extreme.
+        let three = trajectory(&[(0.0, 1.0), (0.001, 0.5), (0.002, 0.0)]);
+        assert_eq!(
+            envelope(&three, 2.0, |s| s.q[0]),
+            [(0.0, 1.0), (0.002, 0.0)]
+        );
+        // A constant bucket is one point; values that are all NaN draw nothing.
+        let flat = trajectory(&[(0.0, 7.0), (0.001, 7.0)]);
+        assert_eq!(envelope(&flat, 2.0, |s| s.q[0]), [(0.0, 7.0)]);
+        assert!(envelope(&flat, 2.0, |_| f64::NAN).is_empty());
+    }
+
+    fn panel(points: Vec<(f64, f64)>) -> Panel {
+        Panel {
+            caption: String::new(),
+            y_desc: String::new(),
+            series: vec![Series {
+                label: String::new(),
+                color: BLACK,
+                stroke: Stroke::Solid,
+                points,
+            }],
+        }
+    }
+
+    #[test]
+    fn y_range_pads_the_data_and_leaves_room_for_the_legend() {
+        // Data in [−1, 3]: 6 % of the span below and above, and 30 % more above.
+        let r = y_range(&panel(vec![(0.0, 3.0), (1.0, -1.0), (2.0, f64::NAN)]));
+        assert!(
+            (r.start - -1.24).abs() < 1e-12 && (r.end - 4.44).abs() < 1e-12,
+            "{r:?}"
+        );
+        // A flat line gets a pad of 1e-3 of its level (at least 1e-3).
+        let r = y_range(&panel(vec![(0.0, 5.0), (1.0, 5.0)]));
+        assert!(
+            (r.start - 4.995).abs() < 1e-12 && (r.end - 5.005).abs() < 1e-12,
+            "{r:?}"
+        );
+        let r = y_range(&panel(vec![(0.0, -5.0)]));
+        assert!(
+            (r.start - -5.005).abs() < 1e-12 && (r.end - -4.995).abs() < 1e-12,
+            "{r:?}"
+        );
+        let r = y_range(&panel(vec![(0.0, 0.0)]));
+        assert!(
+            (r.start - -1e-3).abs() < 1e-15 && (r.end - 1e-3).abs() < 1e-15,
+            "{r:?}"
+        );
+        // Nothing finite to show: the unit band.
+        assert_eq!(y_range(&panel(vec![(0.0, f64::NAN)])), -1.0..1.0);
+        assert_eq!(y_range(&panel(vec![])), -1.0..1.0);
+    }
+}
