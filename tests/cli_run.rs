@@ -144,12 +144,20 @@ fn a_run_writes_results_csv_and_every_plot() {
         rows.iter().any(|r| r[7] != 0.0 && r[8] != 0.0),
         "u is applied"
     );
-    for fig in ["q", "e", "u", "s", "F_hat", "K"] {
+    for (fig, title) in [
+        ("q", "Joint positions q and desired q_d"),
+        ("e", "Tracking error e = q"),
+        ("u", "Control torque u"),
+        ("s", "Sliding variable s"),
+        ("F_hat", "Disturbance estimate"),
+        ("K", "Switching gain K"),
+    ] {
         let svg = std::fs::read_to_string(dir.join(format!("{fig}.svg"))).expect("svg");
         assert!(
             svg.starts_with("<svg") && svg.contains("time (s)"),
             "{fig}.svg"
         );
+        assert!(svg.contains(title), "{fig}.svg is not titled {title:?}");
     }
 }
 
