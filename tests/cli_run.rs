@@ -202,3 +202,29 @@ fn the_urdf_scenarios_run_and_the_panda_matches_examples_panda() {
     );
     assert!(out.join("q.svg").exists());
 }
+
+/// The metrics `slidemode run` reports for the small sweep scenario with `from`
+/// replaced by `to`.
+fn small_metrics_with(name: &str, from: &str, to: &str) -> serde_json::Value {
+    let d = scratch(name);
+    let text = std::fs::read_to_string(repo("scenarios/sweep_small.toml")).expect("read");
+    assert!(text.contains(from), "{from:?}");
+    let f = d.join("x.toml");
+    std::fs::write(&f, text.replacen(from, to, 1)).expect("write");
+    let out = d.join("out");
+    ok(bin().arg("run").arg(&f).arg("--out").arg(&out));
+    let json: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("results.json")).expect("read"))
+            .expect("json");
+    json["metrics"].clone()
+}
+
+/// Band-limited noise is a sum of 64 sinusoids unless the file says otherwise.
+#[test]
+fn noise_has_64_components_by_default() {
+    let default = small_metrics_with("noise-default", "seed = 7", "seed = 7");
+    let explicit = small_metrics_with("noise-64", "seed = 7", "seed = 7\ncomponents = 64");
+    let one = small_metrics_with("noise-1", "seed = 7", "seed = 7\ncomponents = 1");
+    assert_eq!(default, explicit);
+    assert_ne!(default, one);
+}

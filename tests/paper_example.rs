@@ -334,6 +334,10 @@ fn end_to_end_at_a_coarse_step() {
     for m in methods {
         let joints = m["joints"].as_array().unwrap();
         assert_eq!(joints.len(), 2);
+        assert_eq!(
+            (joints[0]["joint"].as_u64(), joints[1]["joint"].as_u64()),
+            (Some(1), Some(2))
+        );
         for j in joints {
             for k in ["ec", "ise", "iae", "itae", "chattering"] {
                 let v = j[k]
