@@ -42,7 +42,8 @@ cd "$(dirname "$0")/.."
 # and every later mutant's run would replay it: verdicts from tests the suite does not have.
 export PROPTEST_DISABLE_FAILURE_PERSISTENCE=1
 
-# group | files (-f globs) | test targets
+# group | files (-f globs) | test targets (`lib`: the library's unit tests; `bin`: those of the
+# `slidemode` command, e.g. `read_input` in dynamics_cmd.rs)
 groups() {
     cat <<'EOF'
 laws|src/laws/*.rs src/adaptation/*.rs|lib laws laws_families laws_families_closed_loop verify_laws verify_laws_families verify_saturation verify_closed_loop boundaries any_states forwarding validation verify_paper alloc_laws bad_inputs component_state observer
@@ -54,7 +55,7 @@ dynamics|src/dynamics/*.rs|lib dynamics_alloc dynamics_dh dynamics_errors dynami
 core|src/sim/*.rs src/controller/*.rs src/state.rs src/model.rs src/error.rs src/reference.rs src/context.rs src/scalar.rs|lib integrators integrator_suite alloc_sim component_state bad_inputs validation boundaries verify_paper observer laws paper_example nonideal
 plants|src/plants/*.rs src/sensors/*.rs|lib nonideal alloc_nonideal verify_plant verify_saturation link_uncertainty dynamics_two_link verify_paper observer
 scenario|src/metrics/*.rs src/scenario/*.rs|lib scenario paper_example boundaries verify_paper
-cli-dynamics|src/bin/slidemode/dynamics_cmd.rs src/bin/slidemode/states.rs|dynamics_tool cli_outputs fuzz_regressions
+cli-dynamics|src/bin/slidemode/dynamics_cmd.rs src/bin/slidemode/states.rs|bin dynamics_tool cli_outputs fuzz_regressions
 cli-merge|src/bin/slidemode/merge.rs src/bin/slidemode/plot.rs|merge_boxes cli_sweep cli_outputs
 paper|src/bin/slidemode/../../../examples/paper/*.rs|paper_example cli_run cli_outputs
 cli|src/bin/slidemode/main.rs src/bin/slidemode/rng.rs src/bin/slidemode/run_cmd.rs src/bin/slidemode/scenario.rs src/bin/slidemode/source.rs src/bin/slidemode/sweep.rs|cli_run cli_sweep cli_errors cli_models cli_outputs cli_rng fuzz_regressions
@@ -75,7 +76,11 @@ target_args() {
     local t
     case "$1" in cli | cli-* | paper) printf -- '--cargo-arg=--features=cli\n' ;; esac
     for t in ${2:-$(field "$1" 3)}; do
-        if [ "$t" = lib ]; then printf -- '--cargo-arg=--lib\n'; else printf -- '--cargo-arg=--test=%s\n' "$t"; fi
+        case "$t" in
+        lib) printf -- '--cargo-arg=--lib\n' ;;
+        bin) printf -- '--cargo-arg=--bin=slidemode\n' ;; # the command's unit tests
+        *) printf -- '--cargo-arg=--test=%s\n' "$t" ;;
+        esac
     done
 }
 

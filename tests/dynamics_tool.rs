@@ -458,3 +458,46 @@ fn equals_form_of_the_flags() {
     assert!(o.status.success());
     assert!(out.exists());
 }
+
+/// A states file of one state of `n` joints, with a `tau` result only.
+fn one_state(n: usize) -> String {
+    let row = format!("[[{}]]", vec!["0.1"; n].join(","));
+    format!(r#"{{"q":{row},"v":{row},"a":{row},"tau2":{row},"tau":{row}}}"#)
+}
+
+/// The tool takes robots of up to 64 moving joints; a 65-joint robot is refused by the
+/// robot check (naming the URDF) before its states file is read. Only the results the
+/// states file holds are compared.
+#[test]
+fn robots_of_up_to_64_joints() {
+    let dir = scratch("dyn-dof-limit");
+    for n in [64, 65] {
+        let urdf = dir.join(format!("chain{n}.urdf"));
+        std::fs::write(&urdf, cli_support::chain_urdf(n)).unwrap();
+        let states = dir.join(format!("states{n}.json"));
+        std::fs::write(&states, one_state(n)).unwrap();
+        let out = dir.join(format!("out{n}.json"));
+        if n == 64 {
+            let stdout = run_ok(&urdf, &states, &out);
+            assert!(stdout.contains("(64 DOF): 1 states"), "{stdout}");
+            let compared: Vec<&str> = stdout
+                .lines()
+                .skip_while(|l| !l.contains("states file's results"))
+                .skip(1)
+                .map(|l| l.split_whitespace().next().unwrap())
+                .collect();
+            assert_eq!(compared, ["tau"], "{stdout}");
+            assert_eq!(read_json(&out)["meta"]["nv"], 64);
+        } else {
+            let o = run_tool(&urdf, &states, &out);
+            let err = String::from_utf8_lossy(&o.stderr);
+            assert_eq!(o.status.code(), Some(1), "{err}");
+            let want = format!(
+                "{}: 65 moving joints; the tool handles 1 to 64",
+                urdf.display()
+            );
+            assert!(err.contains(&want), "{err}");
+            assert!(!out.exists());
+        }
+    }
+}

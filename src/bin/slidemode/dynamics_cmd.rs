@@ -458,3 +458,42 @@ fn model_json(d: &ChainDescription) -> Value {
         "joints": joints,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::read_input;
+
+    fn scratch_file(name: &str, bytes: &[u8]) -> std::path::PathBuf {
+        let dir = std::env::temp_dir().join(format!("slidemode-read-input-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let p = dir.join(name);
+        std::fs::write(&p, bytes).unwrap();
+        p
+    }
+
+    #[test]
+    fn read_input_takes_files_up_to_the_limit() {
+        let p = scratch_file("ten", b"0123456789");
+        assert_eq!(read_input(&p, 10).unwrap(), "0123456789");
+        let e = read_input(&p, 9).unwrap_err();
+        assert_eq!(e.to_string(), "larger than the limit of 9 bytes");
+        let dir = p.parent().unwrap().to_path_buf();
+        assert_eq!(
+            read_input(&dir, 10).unwrap_err().to_string(),
+            "not a regular file"
+        );
+        std::fs::remove_dir_all(dir).unwrap();
+    }
+
+    /// A file whose size the system reports as 0 but that reads longer (a /proc file, or
+    /// a file growing after the size check) is stopped by the limit while reading.
+    #[cfg(target_os = "linux")]
+    #[test]
+    fn read_input_bounds_what_it_reads_not_only_the_reported_size() {
+        let status = std::path::Path::new("/proc/self/status");
+        assert_eq!(std::fs::metadata(status).unwrap().len(), 0);
+        let e = read_input(status, 10).unwrap_err();
+        assert_eq!(e.to_string(), "larger than the limit of 10 bytes");
+        assert!(read_input(status, 1 << 20).unwrap().starts_with("Name:"));
+    }
+}
