@@ -218,6 +218,74 @@ fn csv_stride_lands_on_the_interval() {
     assert_eq!(csv::stride(1.0, 1000.0 * (1.0 - 5e-6)), 999);
 }
 
+/// Tables 1–2 of the report carry results.json's numbers: per index, a row per method
+/// (the index named on its first row only) with, per joint, ours (4 decimals, ST 3),
+/// the article's (a † after a misprinted one) and (ours − article)/|article| in percent.
+fn check_tables(report: &str, json: &serde_json::Value) {
+    let labels = ["Proposed", "[23]", "[24]", "[24]-tanh"];
+    let mut lines = report.lines();
+    for (index, key) in [
+        ("EC", "ec"),
+        ("ISE", "ise"),
+        ("IAE", "iae"),
+        ("ITAE", "itae"),
+        ("ST", "st"),
+    ] {
+        let first = lines
+            .by_ref()
+            .find(|l| l.starts_with(&format!("{index:<6}")))
+            .unwrap_or_else(|| panic!("no {index} row"));
+        let rows = std::iter::once(first).chain(lines.by_ref().take(3));
+        for (k, row) in rows.enumerate() {
+            let mut cells: Vec<&str> = row.split_whitespace().collect();
+            if k == 0 {
+                assert_eq!(cells.remove(0), index, "{row}");
+            } else {
+                assert!(
+                    row.starts_with("      "),
+                    "{index}: only the first row is named: {row}"
+                );
+            }
+            assert_eq!(cells[0], labels[k], "{row}");
+            assert_eq!(cells.len(), 7, "{row}");
+            for j in 0..2 {
+                let joint = &json["methods"][k]["joints"][j];
+                let (ours, article) = (
+                    joint[key].as_f64().unwrap(),
+                    joint["article"][key].as_f64().unwrap(),
+                );
+                let fmt = |x: f64| {
+                    if key == "st" {
+                        format!("{x:.3}")
+                    } else {
+                        format!("{x:.4}")
+                    }
+                };
+                let misprinted = joint["article"]["misprinted"]
+                    .as_array()
+                    .is_some_and(|m| m.iter().any(|v| v == key));
+                let mark = if misprinted { "†" } else { "" };
+                let diff = format!("{:+.1}%", 100.0 * (ours - article) / article.abs());
+                assert_eq!(
+                    cells[1 + 3 * j..4 + 3 * j],
+                    [fmt(ours), format!("{}{mark}", fmt(article)), diff],
+                    "{index} {} joint {}: {row}",
+                    labels[k],
+                    j + 1
+                );
+            }
+            // Fixed columns: name 6, method 11, then per joint ours 12, article 11 + mark,
+            // diff 9, with a three-space gap before joint 2.
+            let chars: Vec<char> = row.chars().collect();
+            assert_eq!(chars.len(), 86, "{row}");
+            let field = |a: usize, b: usize| chars[a..b].iter().collect::<String>();
+            assert_eq!(field(17, 29).trim(), cells[1], "{row}");
+            assert_eq!(field(50, 53), "   ", "{row}");
+            assert_eq!(field(53, 65).trim(), cells[4], "{row}");
+        }
+    }
+}
+
 /// The points of every `<polyline>` in `svg` stroked in `colour` (`#RRGGBB`).
 fn polylines(svg: &str, colour: &str) -> Vec<Vec<(f64, f64)>> {
     svg.split("<polyline")
@@ -352,7 +420,17 @@ fn end_to_end_at_a_coarse_step() {
     }
     let k1 = json["k1_hat_final"].as_f64().unwrap();
     assert_eq!(json["methods"][0]["final_gain"][0].as_f64().unwrap(), k1);
-    assert_eq!(json["rankings"].as_array().unwrap().len(), 10);
+    let rankings: Vec<(&str, u64)> = json["rankings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| (r["index"].as_str().unwrap(), r["joint"].as_u64().unwrap()))
+        .collect();
+    let want: Vec<(&str, u64)> = ["EC", "ISE", "IAE", "ITAE", "ST"]
+        .into_iter()
+        .flat_map(|i| [(i, 1), (i, 2)])
+        .collect();
+    assert_eq!(rankings, want);
     assert_eq!(
         json["methods"][0]["joints"][0]["article"]["misprinted"],
         serde_json::json!(["iae"])
@@ -368,6 +446,7 @@ fn end_to_end_at_a_coarse_step() {
         .count();
     assert_eq!(verdicts, 10);
     assert!(report.contains(&format!("Final K̂1 (proposed, t = 20 s): {k1:.4}")));
+    check_tables(&report, &json);
 
     // CSVs: the header and one row per millisecond (h = 1 ms: every step).
     for key in keys {
@@ -391,6 +470,9 @@ fn end_to_end_at_a_coarse_step() {
         assert!(svg.starts_with("<svg"), "{file}");
         assert!(svg.contains(&format!("Fig. {n}.")), "{file}");
         assert!(svg.contains("<polyline"), "{file} has no line");
+        // 60 px for the title and 330 per panel: one per joint, one for Fig. 6's shared K̂1.
+        let height = if n == 6 { 390 } else { 720 };
+        assert!(svg.contains(&format!("height=\"{height}\"")), "{file}");
         // Each method in its colour, as its min/max envelope: between one and two points
         // per time bucket, and not flat.
         let methods: &[&str] = match n {
