@@ -95,7 +95,9 @@ def final_verdicts():
             return False
         if commit is None:  # an output from before commit files: trusted by name, as before
             return True
-        path = name.split(":", 1)[0]
+        # The paper example's files are named through the binary's `#[path]`
+        # (src/bin/slidemode/../../../examples/paper/…), which `git show` does not resolve.
+        path = os.path.normpath(name.split(":", 1)[0])
         if (commit, path) not in unchanged:
             then = subprocess.run(["git", "show", f"{commit}:{path}"], capture_output=True,
                                   text=True)

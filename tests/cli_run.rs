@@ -228,3 +228,75 @@ fn noise_has_64_components_by_default() {
     assert_eq!(default, explicit);
     assert_ne!(default, one);
 }
+
+/// A scenario's disturbance is the sum of its terms: with an exact model the recorded
+/// lumped disturbance is F = M(q)⁻¹ d(t) (Eq. 6), for d = [5, 3] sin 3t + [0.5, −1]
+/// + a step of [4, −2] from t = 2 s + a ramp of slope [1, 0.5] from 3 s, held after 4 s.
+#[test]
+fn the_disturbance_is_the_sum_of_its_terms() {
+    use nalgebra::{Matrix2, Vector2};
+    use slidemode::model::RobotModel;
+    use slidemode::plants::TwoLinkArm;
+
+    let d = scratch("disturbance-sum");
+    let text = std::fs::read_to_string(repo("scenarios/sweep_small.toml")).expect("read");
+    let start = text.find("[plant]").unwrap();
+    let end = text.find("[reference]").unwrap();
+    let plant = r#"[plant]
+uncertainty = 0.0
+q0 = [1.0, 1.5]
+
+[[plant.disturbance]]
+kind = "sinusoid"
+amplitude = [5.0, 3.0]
+omega = [3.0, 3.0]
+
+[[plant.disturbance]]
+kind = "constant"
+value = [0.5, -1.0]
+
+[[plant.disturbance]]
+kind = "step"
+time = 2.0
+value = [4.0, -2.0]
+
+[[plant.disturbance]]
+kind = "ramp"
+start = 3.0
+slope = [1.0, 0.5]
+stop = 4.0
+
+"#;
+    let f = d.join("x.toml");
+    std::fs::write(&f, format!("{}{plant}{}", &text[..start], &text[end..])).expect("write");
+    let out = d.join("out");
+    ok(bin().arg("run").arg(&f).arg("--out").arg(&out));
+    let csv = std::fs::read_to_string(out.join("timeseries.csv")).expect("csv");
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let (q1, f1) = (col("q1"), col("F1"));
+
+    let arm = TwoLinkArm::new(PaperScenario::<f64>::paper().arm).expect("arm");
+    let mut rows = 0;
+    for line in lines {
+        let r: Vec<f64> = line.split(',').map(|v| v.parse().unwrap()).collect();
+        let t = r[0];
+        let mut dist = Vector2::new(5.0, 3.0) * (3.0 * t).sin() + Vector2::new(0.5, -1.0);
+        if t >= 2.0 {
+            dist += Vector2::new(4.0, -2.0);
+        }
+        if t > 3.0 {
+            dist += Vector2::new(1.0, 0.5) * (t.min(4.0) - 3.0);
+        }
+        let m: Matrix2<f64> = arm.mass_matrix(&Vector2::new(r[q1], r[q1 + 1]));
+        let want = m.try_inverse().unwrap() * dist;
+        let got = Vector2::new(r[f1], r[f1 + 1]);
+        assert!(
+            (got - want).norm() <= 1e-9 * (1.0 + want.norm()),
+            "t = {t}: F = {got:?}, M⁻¹d = {want:?}"
+        );
+        rows += 1;
+    }
+    assert_eq!(rows, 501);
+}
