@@ -123,8 +123,10 @@ def summary():
     current, final, stale = final_verdicts()
 
     def module(path):
-        parts = path.split("/")
-        return "/".join(parts[:2]) if len(parts) > 2 else path
+        # src/bin/slidemode/… and examples/paper/… (named through the binary's #[path]).
+        parts = os.path.normpath(path).split("/")
+        depth = 3 if parts[:2] == ["src", "bin"] else 2
+        return "/".join(parts[:depth]) if len(parts) > depth else "/".join(parts)
 
     rows = {}
     for name, (verdict, _) in final.items():
