@@ -501,3 +501,46 @@ fn robots_of_up_to_64_joints() {
         }
     }
 }
+
+/// The parser's limits at their edges: the text's size, the states (at most 100 000, and
+/// states × dof² at most 2²⁴), each accepted exactly at the limit and refused one above.
+#[test]
+fn states_parser_limits_at_their_edges() {
+    use states::{MAX_INPUT_BYTES, MAX_STATES, MAX_WORK, max_states};
+    assert_eq!(max_states(1), MAX_STATES);
+    // 2²⁴ / 13² = 99 273.5…: the work bound is the smaller one from 13 joints on.
+    assert_eq!(max_states(12), MAX_STATES);
+    assert_eq!(max_states(13), 99_273);
+    assert_eq!(max_states(64), MAX_WORK / 4096);
+
+    // A text of exactly the limit (a states file padded with spaces) is read; one byte more
+    // is refused before parsing.
+    let body = r#"{"q": [[0]], "v": [[0]], "a": [[0]], "tau2": [[0]]}"#;
+    let padded = format!("{body}{}", " ".repeat(MAX_INPUT_BYTES - body.len()));
+    assert_eq!(padded.len(), MAX_INPUT_BYTES);
+    assert_eq!(parse_states(&padded, 1).unwrap().q, [[0.0]]);
+    assert_eq!(
+        parse_states(&format!("{padded} "), 1).unwrap_err(),
+        StatesError::TooLarge {
+            bytes: MAX_INPUT_BYTES + 1
+        }
+    );
+
+    // 4096 states of a 64-joint robot is the work bound; 4097 is refused.
+    let rows = |n: usize, dof: usize| {
+        let row = format!("[{}]", vec!["0"; dof].join(","));
+        format!("[{}]", vec![row; n].join(","))
+    };
+    let file = |n: usize, dof: usize| {
+        let r = rows(n, dof);
+        format!(r#"{{"q": {r}, "v": {r}, "a": {r}, "tau2": {r}}}"#)
+    };
+    assert_eq!(parse_states(&file(4096, 64), 64).unwrap().q.len(), 4096);
+    assert_eq!(
+        parse_states(&file(4097, 64), 64).unwrap_err(),
+        StatesError::TooManyStates {
+            states: 4097,
+            max: 4096
+        }
+    );
+}
