@@ -143,6 +143,28 @@ fn three_shards_in_separate_processes_equal_the_unsharded_sweep() {
     assert_eq!(summary["found"], 12);
     assert_eq!(summary["failures"], 0);
     assert!(summary["metrics"]["ise1"]["p95"].as_f64().expect("p95") > 0.0);
+    // The statistics of ISE₁ over the 12 samples, by hand: the sample standard deviation
+    // (n − 1) and nearest-rank percentiles (rank ⌈p n⌉: 1, 6 and 12 of 12).
+    let mut v: Vec<f64> = whole
+        .values()
+        .map(|l| {
+            let j: serde_json::Value = serde_json::from_str(l).unwrap();
+            j["metrics"]["ise"][0].as_f64().unwrap()
+        })
+        .collect();
+    v.sort_by(f64::total_cmp);
+    let mean = v.iter().sum::<f64>() / 12.0;
+    let std = (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / 11.0).sqrt();
+    let ise1 = &summary["metrics"]["ise1"];
+    let got = |k: &str| ise1[k].as_f64().unwrap_or_else(|| panic!("{k} in {ise1}"));
+    assert_eq!(ise1["count"], 12);
+    assert!((got("mean") - mean).abs() <= 1e-12 * mean.abs(), "{ise1}");
+    assert!((got("std") - std).abs() <= 1e-12 * std, "{ise1} vs {std}");
+    assert_eq!(
+        [got("min"), got("p5"), got("p50"), got("p95"), got("max")],
+        [v[0], v[0], v[5], v[11], v[11]],
+        "{ise1}"
+    );
     assert!(m1.join("hist-ise1.svg").exists());
     // Box plots beside the histograms: one figure per metric, a box per joint.
     for family in ["ec", "ise", "iae", "itae", "st", "chattering"] {
