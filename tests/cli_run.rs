@@ -300,3 +300,18 @@ stop = 4.0
     }
     assert_eq!(rows, 501);
 }
+
+/// Without `output.csv_interval` the CSV keeps a row per millisecond.
+#[test]
+fn the_csv_interval_defaults_to_a_millisecond() {
+    let d = scratch("csv-default");
+    let text = std::fs::read_to_string(repo("scenarios/sweep_small.toml")).expect("read");
+    assert!(text.contains("csv_interval = 1e-2\n"));
+    let f = d.join("x.toml");
+    std::fs::write(&f, text.replacen("csv_interval = 1e-2\n", "", 1)).expect("write");
+    let out = d.join("out");
+    ok(bin().arg("run").arg(&f).arg("--out").arg(&out));
+    let csv = std::fs::read_to_string(out.join("timeseries.csv")).expect("csv");
+    // 5 s at 1 ms: 5001 rows and the header.
+    assert_eq!(csv.lines().count(), 5002);
+}
