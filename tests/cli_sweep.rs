@@ -74,6 +74,25 @@ fn check_overhead(stderr: &str) {
     );
 }
 
+/// One sample has no spread: its merged standard deviation is 0, not 0/0.
+#[test]
+fn a_single_sample_merges_with_zero_deviation() {
+    let d = scratch("one-sample");
+    ok(&mut sweep_n(&d.join("s"), "1"));
+    ok(bin()
+        .arg("merge")
+        .arg(d.join("s"))
+        .arg("--out")
+        .arg(d.join("m")));
+    let summary: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(d.join("m/summary.json")).expect("read"))
+            .expect("json");
+    let ise1 = &summary["metrics"]["ise1"];
+    assert_eq!(ise1["count"], 1);
+    assert_eq!(ise1["std"], 0.0, "{ise1}");
+    assert_eq!(ise1["p50"], ise1["mean"], "{ise1}");
+}
+
 #[test]
 fn a_sample_count_off_the_grid_is_noted() {
     let d = scratch("off-grid");
