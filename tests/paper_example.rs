@@ -103,30 +103,23 @@ fn fill_ok(files: &'static [&'static str]) -> impl FnOnce(&Path) -> Result<(), T
     }
 }
 
+/// Writes `files` into the output directory `target` (marker `results.json`); it succeeds.
+fn write_ok(target: &Path, files: &'static [&'static str]) {
+    output::write_dir_atomically(target, "results.json", &[], fill_ok(files)).unwrap();
+}
+
 #[test]
 fn output_directory_is_complete_or_absent() {
     let root = scratch("atomic");
     let target = root.join("out");
 
     // Fresh target: created with the files, nothing else left beside it.
-    output::write_dir_atomically(
-        &target,
-        "results.json",
-        &[],
-        fill_ok(&["results.json", "a.csv"]),
-    )
-    .unwrap();
+    write_ok(&target, &["results.json", "a.csv"]);
     assert_eq!(entries(&target), ["a.csv", "results.json"]);
     assert_eq!(entries(&root), ["out"]);
 
     // An earlier output is replaced whole: its extra file disappears.
-    output::write_dir_atomically(
-        &target,
-        "results.json",
-        &[],
-        fill_ok(&["results.json", "b.csv"]),
-    )
-    .unwrap();
+    write_ok(&target, &["results.json", "b.csv"]);
     assert_eq!(entries(&target), ["b.csv", "results.json"]);
     assert_eq!(entries(&root), ["out"]);
 
@@ -135,13 +128,7 @@ fn output_directory_is_complete_or_absent() {
     let old = output::temp_path(&target, "old").unwrap();
     fs::create_dir(&old).unwrap();
     fs::write(old.join("results.json"), b"older").unwrap();
-    output::write_dir_atomically(
-        &target,
-        "results.json",
-        &[],
-        fill_ok(&["results.json", "b.csv"]),
-    )
-    .unwrap();
+    write_ok(&target, &["results.json", "b.csv"]);
     assert_eq!(entries(&target), ["b.csv", "results.json"]);
     assert_eq!(entries(&root), ["out"]);
     // A stray file of that name, with no target, is removed too (only a directory is an
@@ -195,7 +182,7 @@ fn output_directory_is_complete_or_absent() {
     // An empty directory counts as replaceable.
     let empty = root.join("empty");
     fs::create_dir(&empty).unwrap();
-    output::write_dir_atomically(&empty, "results.json", &[], fill_ok(&["results.json"])).unwrap();
+    write_ok(&empty, &["results.json"]);
     assert_eq!(entries(&empty), ["results.json"]);
 }
 
