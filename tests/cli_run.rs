@@ -2,9 +2,16 @@
 //! metrics of `PaperScenario` (the paper example's rows), and every shipped file runs.
 
 mod cli_support;
+// The sweep's generator, compiled here whole to rebuild the noise a seed gives.
+#[allow(dead_code)]
+#[path = "../src/bin/slidemode/rng.rs"]
+mod rng;
 
 use cli_support::{bin, ok, repo, scratch};
+use nalgebra::{Matrix2, Vector2};
 use slidemode::metrics::{self, Metrics};
+use slidemode::model::RobotModel;
+use slidemode::plants::TwoLinkArm;
 use slidemode::scenario::{PaperMethod, PaperScenario};
 use slidemode::sim::SimConfig;
 
@@ -229,24 +236,47 @@ fn noise_has_64_components_by_default() {
     assert_ne!(default, one);
 }
 
-/// A scenario's disturbance is the sum of its terms: with an exact model the recorded
-/// lumped disturbance is F = M(q)⁻¹ d(t) (Eq. 6), for d = [5, 3] sin 3t + [0.5, −1]
-/// + a step of [4, −2] from t = 2 s + a ramp of slope [1, 0.5] from 3 s, held after 4 s.
-#[test]
-fn the_disturbance_is_the_sum_of_its_terms() {
-    use nalgebra::{Matrix2, Vector2};
-    use slidemode::model::RobotModel;
-    use slidemode::plants::TwoLinkArm;
-
-    let d = scratch("disturbance-sum");
+/// Runs the small sweep scenario with its `[plant]` table replaced by an exact model
+/// starting at q0 = [1, 1.5] with the disturbance tables `disturbances`, and checks
+/// every CSV row's lumped disturbance against F = M(q)⁻¹ d(t) (Eq. 6).
+fn assert_lumped_disturbance(name: &str, disturbances: &str, d: impl Fn(f64) -> Vector2<f64>) {
+    let dir = scratch(name);
     let text = std::fs::read_to_string(repo("scenarios/sweep_small.toml")).expect("read");
     let start = text.find("[plant]").unwrap();
     let end = text.find("[reference]").unwrap();
-    let plant = r#"[plant]
-uncertainty = 0.0
-q0 = [1.0, 1.5]
+    let plant = format!("[plant]\nuncertainty = 0.0\nq0 = [1.0, 1.5]\n\n{disturbances}\n");
+    let f = dir.join("x.toml");
+    std::fs::write(&f, format!("{}{plant}{}", &text[..start], &text[end..])).expect("write");
+    let out = dir.join("out");
+    ok(bin().arg("run").arg(&f).arg("--out").arg(&out));
+    let csv = std::fs::read_to_string(out.join("timeseries.csv")).expect("csv");
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let (q1, f1) = (col("q1"), col("F1"));
 
-[[plant.disturbance]]
+    let arm = TwoLinkArm::new(PaperScenario::<f64>::paper().arm).expect("arm");
+    let mut rows = 0;
+    for line in lines {
+        let r: Vec<f64> = line.split(',').map(|v| v.parse().unwrap()).collect();
+        let t = r[0];
+        let m: Matrix2<f64> = arm.mass_matrix(&Vector2::new(r[q1], r[q1 + 1]));
+        let want = m.try_inverse().unwrap() * d(t);
+        let got = Vector2::new(r[f1], r[f1 + 1]);
+        assert!(
+            (got - want).norm() <= 1e-9 * (1.0 + want.norm()),
+            "t = {t}: F = {got:?}, M⁻¹d = {want:?}"
+        );
+        rows += 1;
+    }
+    assert_eq!(rows, 501);
+}
+
+/// A scenario's disturbance is the sum of its terms: d = [5, 3] sin 3t + [0.5, −1]
+/// + a step of [4, −2] from t = 2 s + a ramp of slope [1, 0.5] from 3 s, held after 4 s.
+#[test]
+fn the_disturbance_is_the_sum_of_its_terms() {
+    let tables = r#"[[plant.disturbance]]
 kind = "sinusoid"
 amplitude = [5.0, 3.0]
 omega = [3.0, 3.0]
@@ -265,40 +295,51 @@ kind = "ramp"
 start = 3.0
 slope = [1.0, 0.5]
 stop = 4.0
-
 "#;
-    let f = d.join("x.toml");
-    std::fs::write(&f, format!("{}{plant}{}", &text[..start], &text[end..])).expect("write");
-    let out = d.join("out");
-    ok(bin().arg("run").arg(&f).arg("--out").arg(&out));
-    let csv = std::fs::read_to_string(out.join("timeseries.csv")).expect("csv");
-    let mut lines = csv.lines();
-    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
-    let (q1, f1) = (col("q1"), col("F1"));
-
-    let arm = TwoLinkArm::new(PaperScenario::<f64>::paper().arm).expect("arm");
-    let mut rows = 0;
-    for line in lines {
-        let r: Vec<f64> = line.split(',').map(|v| v.parse().unwrap()).collect();
-        let t = r[0];
-        let mut dist = Vector2::new(5.0, 3.0) * (3.0 * t).sin() + Vector2::new(0.5, -1.0);
+    assert_lumped_disturbance("disturbance-sum", tables, |t| {
+        let mut d = Vector2::new(5.0, 3.0) * (3.0 * t).sin() + Vector2::new(0.5, -1.0);
         if t >= 2.0 {
-            dist += Vector2::new(4.0, -2.0);
+            d += Vector2::new(4.0, -2.0);
         }
         if t > 3.0 {
-            dist += Vector2::new(1.0, 0.5) * (t.min(4.0) - 3.0);
+            d += Vector2::new(1.0, 0.5) * (t.min(4.0) - 3.0);
         }
-        let m: Matrix2<f64> = arm.mass_matrix(&Vector2::new(r[q1], r[q1 + 1]));
-        let want = m.try_inverse().unwrap() * dist;
-        let got = Vector2::new(r[f1], r[f1 + 1]);
-        assert!(
-            (got - want).norm() <= 1e-9 * (1.0 + want.norm()),
-            "t = {t}: F = {got:?}, M⁻¹d = {want:?}"
-        );
-        rows += 1;
-    }
-    assert_eq!(rows, 501);
+        d
+    });
+}
+
+/// Band-limited noise as documented: joint i's torque is Σₖ stdᵢ √(2/n) sin(ωₖᵢ t + φₖᵢ)
+/// over n components, each (ω, φ) = (cutoff (1 − u), 2π u′) from two uniform draws of
+/// SplitMix64 seeded with `seed` (pinned in `cli_rng.rs`), component by component, joint
+/// by joint; so a seed reproduces the same torque on every machine.
+#[test]
+fn band_limited_noise_is_its_seeded_sum_of_sinusoids() {
+    let tables = r#"[[plant.disturbance]]
+kind = "noise"
+std = [1.0, 0.5]
+cutoff = 30.0
+seed = 11
+components = 3
+"#;
+    let mut g = rng::SplitMix::new(11);
+    let comps: Vec<[(f64, f64); 2]> = (0..3)
+        .map(|_| {
+            std::array::from_fn(|_| {
+                let w = 30.0 * (1.0 - g.next_f64());
+                (w, 2.0 * std::f64::consts::PI * g.next_f64())
+            })
+        })
+        .collect();
+    let std = [1.0, 0.5];
+    let scale = (2.0f64 / 3.0).sqrt();
+    assert_lumped_disturbance("disturbance-noise", tables, |t| {
+        Vector2::from_fn(|i, _| {
+            comps
+                .iter()
+                .map(|c| std[i] * scale * (c[i].0 * t + c[i].1).sin())
+                .sum()
+        })
+    });
 }
 
 /// Without `output.csv_interval` the CSV keeps a row per millisecond.
