@@ -54,3 +54,47 @@ fn the_figure_labels_each_box_and_its_axis() {
         "axis ticks away from 0"
     );
 }
+
+/// An axis needs a finite span: values up to ±f64::MAX are drawn (the padding shrinks to
+/// fit), values spanning more than f64::MAX are a typed error. Before, the padded range
+/// overflowed to ±∞ and plotters' tick search never returned: `merge` hung on a sample
+/// whose metric was above 8.6e307.
+#[test]
+fn figures_of_extreme_values_are_drawn_or_refused_not_hung() {
+    let m = f64::MAX;
+    let line = |v: &[f64]| {
+        let points = v.iter().map(|&y| (y, y)).collect();
+        plot::lines("l", "x", "y", &[plot::Series::new("s".into(), points)])
+    };
+    for v in [
+        vec![m],
+        vec![0.0, m],
+        vec![-m],
+        vec![-m / 2.0, m / 2.0],
+        vec![1e308],
+    ] {
+        assert!(plot::histogram("h", "x", &v, 30).is_ok(), "{v:?}");
+        let b = BoxStats::of("a1".into(), &v).unwrap();
+        assert!(plot::boxes("b", "y", &[b]).is_ok(), "{v:?}");
+        assert!(line(&v).is_ok(), "{v:?}");
+    }
+    let wide = [-1e308, 1e308];
+    let errors = [
+        plot::histogram("wide", "x", &wide, 30).unwrap_err(),
+        plot::boxes("wide", "y", &[BoxStats::of("a1".into(), &wide).unwrap()]).unwrap_err(),
+        plot::lines(
+            "wide",
+            "x",
+            "y",
+            &[plot::Series::new(
+                "s".into(),
+                vec![(0.0, -1e308), (1.0, 1e308)],
+            )],
+        )
+        .unwrap_err(),
+    ];
+    for e in errors {
+        assert_eq!(e.title, "wide");
+        assert!(e.message.contains("-1e308 to 1e308"), "{e}");
+    }
+}

@@ -71,27 +71,56 @@ fn err(title: &str) -> impl Fn(String) -> PlotError + '_ {
     }
 }
 
-fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
+/// The axis range of the finite `values`: padded by 5 % of their span (of their
+/// magnitude when they (nearly) coincide, so a constant series such as settling times
+/// all 0 gets a readable axis) and, above, by `headroom` (at most 1) times the span
+/// again, for a legend. plotters' tick search never ends on an axis of infinite span, so
+/// the padding is halved until the span is a finite f64; values that span more than
+/// f64::MAX themselves cannot be drawn (an error).
+fn range(values: impl Iterator<Item = f64>, headroom: f64) -> Result<(f64, f64), String> {
     let (lo, hi) = values
         .filter(|v| v.is_finite())
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
             (a.min(v), b.max(v))
         });
-    if !lo.is_finite() {
-        return (-1.0, 1.0);
+    let (lo, hi) = if lo.is_finite() {
+        (lo, hi)
+    } else {
+        (-1.0, 1.0)
+    };
+    let span = hi - lo;
+    if !span.is_finite() {
+        return Err(format!(
+            "its values span {lo:e} to {hi:e}, more than an axis can"
+        ));
     }
-    // 5 % of the span, or of the magnitude when the values (nearly) coincide, so a
-    // constant series (e.g. settling times all 0) gets a readable axis.
-    let pad = ((hi - lo) * 0.05).max(0.05 * hi.abs().max(lo.abs()));
+    let pad = (span * 0.05).max(0.05 * hi.abs().max(lo.abs()));
     let pad = if pad > 0.0 { pad } else { 1.0 };
-    (lo - pad, hi + pad)
+    // Each term finite: the sum stays below f64::MAX for headroom <= 1.
+    let (mut below, mut above) = (pad, pad + headroom * span + 2.0 * headroom * pad);
+    loop {
+        let (a, b) = ((lo - below).max(-f64::MAX), (hi + above).min(f64::MAX));
+        if (b - a).is_finite() {
+            return Ok((a, b));
+        }
+        below /= 2.0;
+        above /= 2.0;
+    }
 }
 
 /// A line plot with labelled axes and a legend, as SVG text.
 pub fn lines(title: &str, x: &str, y: &str, series: &[Series]) -> Result<String, PlotError> {
     let e = err(title);
-    let (x0, x1) = range(series.iter().flat_map(|s| s.points.iter().map(|p| p.0)));
-    let (y0, y1) = range(series.iter().flat_map(|s| s.points.iter().map(|p| p.1)));
+    let (x0, x1) = range(
+        series.iter().flat_map(|s| s.points.iter().map(|p| p.0)),
+        0.0,
+    )
+    .map_err(&e)?;
+    let (y0, y1) = range(
+        series.iter().flat_map(|s| s.points.iter().map(|p| p.1)),
+        0.0,
+    )
+    .map_err(&e)?;
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
@@ -140,7 +169,7 @@ pub fn lines(title: &str, x: &str, y: &str, series: &[Series]) -> Result<String,
 /// A histogram of `values` in `bins` bins, as SVG text.
 pub fn histogram(title: &str, x: &str, values: &[f64], bins: usize) -> Result<String, PlotError> {
     let e = err(title);
-    let (lo, hi) = range(values.iter().copied());
+    let (lo, hi) = range(values.iter().copied(), 0.0).map_err(&e)?;
     let w = (hi - lo) / bins as f64;
     let mut counts = vec![0u32; bins];
     for v in values.iter().filter(|v| v.is_finite()) {
@@ -241,9 +270,8 @@ impl BoxStats {
 pub fn boxes(title: &str, y: &str, stats: &[BoxStats]) -> Result<String, PlotError> {
     let e = err(title);
     let n = stats.len().max(1);
-    let (y0, y1) = range(stats.iter().flat_map(|b| [b.min, b.max]));
     // Headroom for the legend above the highest box.
-    let y1 = y1 + 0.3 * (y1 - y0);
+    let (y0, y1) = range(stats.iter().flat_map(|b| [b.min, b.max]), 0.3).map_err(&e)?;
     let labels: Vec<String> = stats.iter().map(|b| b.label.clone()).collect();
     let mut svg = String::new();
     {
