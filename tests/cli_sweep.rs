@@ -261,3 +261,155 @@ fn only_reruns_one_sample_with_the_sweeps_values() {
             .expect("json");
     assert_eq!(r["metrics"], line["metrics"]);
 }
+
+/// Writes a hand-made shard into `dir`: its manifest (a sweep of `samples` samples of
+/// "x.toml", seed 1) and its samples file of `lines`, beside stray files merge must not
+/// read (a JSON file that is no manifest, JSON lines that are no samples file).
+fn hand_shard(dir: &Path, shard: u64, samples: u64, lines: &[&str]) {
+    std::fs::create_dir_all(dir).expect("mkdir");
+    let manifest = format!(
+        r#"{{"scenario": "x.toml", "samples": {samples}, "seed": 1, "shard": {shard}, "shards": 2}}"#
+    );
+    std::fs::write(dir.join(format!("shard-{shard}-of-2.json")), manifest).expect("write");
+    let text: String = lines.iter().map(|l| format!("{l}\n")).collect();
+    std::fs::write(dir.join(format!("samples-{shard}-of-2.jsonl")), text).expect("write");
+    for stray in [
+        "notes.json",
+        "shard-notes.txt",
+        "other.jsonl",
+        "samples-notes.txt",
+    ] {
+        std::fs::write(dir.join(stray), "not a manifest, not a sample\n").expect("write");
+    }
+}
+
+fn merge_summary(dirs: &[&Path], out: &Path, worst_by: &str) -> serde_json::Value {
+    ok(bin()
+        .arg("merge")
+        .args(dirs)
+        .args(["--worst-by", worst_by])
+        .arg("--out")
+        .arg(out));
+    serde_json::from_slice(&std::fs::read(out.join("summary.json")).expect("read")).expect("json")
+}
+
+/// Six samples over two hand-made shards: 3 and 5 missing, 2 failed, 0 in both shards
+/// (the same line: merged once), 1 not settled (st₁ null). Counted and ranked by hand.
+#[test]
+fn merge_counts_missing_and_failed_samples_and_ranks_the_worst() {
+    let d = scratch("hand-merge");
+    let s0 = r#"{"index": 0, "status": "ok", "params": {"k": 0}, "metrics": {"ise": [1.0, 5.0], "st": [0.5, 0.25]}}"#;
+    hand_shard(
+        &d.join("a"),
+        0,
+        6,
+        &[
+            s0,
+            r#"{"index": 2, "status": "failed", "params": {"k": 2}, "error": "diverged"}"#,
+            r#"{"index": 4, "status": "ok", "params": {"k": 4}, "metrics": {"ise": [2.0, 0.5], "st": [0.75, 0.5]}}"#,
+        ],
+    );
+    hand_shard(
+        &d.join("b"),
+        1,
+        6,
+        &[
+            r#"{"index": 1, "status": "ok", "params": {"k": 1}, "metrics": {"ise": [6.0, 2.0], "st": [null, 1.0]}}"#,
+            s0,
+        ],
+    );
+    let (a, b) = (d.join("a"), d.join("b"));
+    let s = merge_summary(&[&a, &b], &d.join("m"), "ise2");
+    assert_eq!(s["samples"], 6);
+    assert_eq!(s["found"], 4);
+    assert_eq!(s["missing"], serde_json::json!([3, 5]));
+    assert_eq!(s["failures"], 1);
+    assert_eq!(s["failure_rate"], 0.25);
+    // ise₁ over the ok samples 0, 1, 4: 1, 6, 2; st₁ over the settled ones: 0.5, 0.75.
+    let ise1 = &s["metrics"]["ise1"];
+    let got: Vec<f64> = ["count", "mean", "min", "p50", "max"]
+        .map(|k| ise1[k].as_f64().unwrap())
+        .into();
+    assert_eq!(got, [3.0, 3.0, 1.0, 2.0, 6.0], "{ise1}");
+    assert_eq!(s["metrics"]["st1"]["count"], 2);
+    assert_eq!(s["metrics"]["st1"]["mean"], 0.625);
+    // The failed sample first, then ise₂ descending: 5 (#0), 2 (#1), 0.5 (#4).
+    use serde_json::json;
+    let worst = |s: &serde_json::Value| -> Vec<(u64, serde_json::Value)> {
+        s["worst"]
+            .as_array()
+            .expect("worst")
+            .iter()
+            .map(|w| (w["index"].as_u64().unwrap(), w["value"].clone()))
+            .collect()
+    };
+    assert_eq!(
+        worst(&s),
+        [
+            (2, json!(null)),
+            (0, json!(5.0)),
+            (1, json!(2.0)),
+            (4, json!(0.5))
+        ]
+    );
+    assert_eq!(s["worst"][1]["params"], json!({"k": 0}));
+    assert!(
+        s["worst"][1]["rerun"]
+            .as_str()
+            .unwrap()
+            .contains("x.toml --samples 6 --only 0")
+    );
+    // By st₁: the unsettled sample (null) ranks above every settled one.
+    let s = merge_summary(&[&a, &b], &d.join("m-st"), "st1");
+    assert_eq!(
+        worst(&s),
+        [
+            (2, json!(null)),
+            (1, json!(null)),
+            (4, json!(0.75)),
+            (0, json!(0.5))
+        ]
+    );
+    let merged = std::fs::read_to_string(d.join("m/samples.jsonl")).expect("read");
+    assert_eq!(merged.lines().count(), 4, "sample 0 once");
+    let text = std::fs::read_to_string(d.join("m/summary.txt")).expect("read");
+    assert!(
+        text.starts_with(
+            "x.toml: 4 of 6 samples, 1 failed (25.00 %)\nmissing samples (first 20): [3, 5]\n"
+        ),
+        "{text}"
+    );
+}
+
+/// Shards of different sweeps, or one sample with two different lines, are not merged.
+#[test]
+fn merge_refuses_shards_that_disagree() {
+    let d = scratch("hand-merge-refused");
+    let line =
+        |ise: f64| format!(r#"{{"index": 0, "status": "ok", "metrics": {{"ise": [{ise}, 1.0]}}}}"#);
+    hand_shard(&d.join("a"), 0, 6, &[&line(1.0)]);
+    hand_shard(&d.join("b"), 1, 6, &[&line(2.0)]);
+    hand_shard(&d.join("c"), 1, 7, &[]);
+    let refused = |dirs: [&str; 2], what: &str| {
+        let o = bin()
+            .arg("merge")
+            .args(dirs.map(|n| d.join(n)))
+            .arg("--out")
+            .arg(d.join("m"))
+            .output()
+            .expect("spawn");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert!(err.contains(what), "{err}");
+        assert!(!d.join("m").exists(), "no partial output");
+    };
+    refused(["a", "b"], "sample 0 differs between shards");
+    // A shard with no samples yet merges: nothing found, no failure rate of 0/0.
+    let s = merge_summary(&[&d.join("c")], &d.join("m-empty"), "ise1");
+    assert_eq!((&s["found"], &s["failure_rate"]), (&0.into(), &0.0.into()));
+    assert_eq!(s["missing"], serde_json::json!([0, 1, 2, 3, 4, 5, 6]));
+    refused(
+        ["a", "c"],
+        "another sweep (x.toml / 7 samples / seed 1) than x.toml / 6 / 1",
+    );
+}
