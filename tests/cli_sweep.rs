@@ -294,7 +294,7 @@ fn merge_summary(dirs: &[&Path], out: &Path, worst_by: &str) -> serde_json::Valu
 }
 
 /// Six samples over two hand-made shards: 3 and 5 missing, 2 failed, 0 in both shards
-/// (the same line: merged once), 1 not settled (st₁ null). Counted and ranked by hand.
+/// (the same line: merged once), 1 not settled (st null). Counted and ranked by hand.
 #[test]
 fn merge_counts_missing_and_failed_samples_and_ranks_the_worst() {
     let d = scratch("hand-merge");
@@ -314,7 +314,7 @@ fn merge_counts_missing_and_failed_samples_and_ranks_the_worst() {
         1,
         6,
         &[
-            r#"{"index": 1, "status": "ok", "params": {"k": 1}, "metrics": {"ise": [6.0, 2.0], "st": [null, 1.0]}}"#,
+            r#"{"index": 1, "status": "ok", "params": {"k": 1}, "metrics": {"ise": [6.0, 2.0], "st": [null, null]}}"#,
             s0,
         ],
     );
@@ -370,6 +370,14 @@ fn merge_counts_missing_and_failed_samples_and_ranks_the_worst() {
             (0, json!(0.5))
         ]
     );
+    // Figures: each histogram's axis names its metric and unit; each family's box plot
+    // counts the samples of its own metrics (ise: 3, st: 2 settled).
+    let svg = |name: &str| std::fs::read_to_string(d.join("m").join(name)).expect(name);
+    assert!(svg("hist-ise1.svg").contains("ise1 (rad²·s)"));
+    assert!(svg("hist-st2.svg").contains("st2 (s)"));
+    assert!(svg("box-ise.svg").contains("ise per joint over 3 samples"));
+    assert!(svg("box-st.svg").contains("st per joint over 2 samples"));
+    assert!(svg("box-st.svg").contains("st (s)"));
     let merged = std::fs::read_to_string(d.join("m/samples.jsonl")).expect("read");
     assert_eq!(merged.lines().count(), 4, "sample 0 once");
     let text = std::fs::read_to_string(d.join("m/summary.txt")).expect("read");

@@ -89,16 +89,12 @@ fn range(values: impl Iterator<Item = f64>, headroom: f64) -> Result<(f64, f64),
         (-1.0, 1.0)
     };
     let span = hi - lo;
-    if !span.is_finite() {
-        return Err(format!(
-            "its values span {lo:e} to {hi:e}, more than an axis can"
-        ));
-    }
     let pad = (span * 0.05).max(0.05 * hi.abs().max(lo.abs()));
     let pad = if pad > 0.0 { pad } else { 1.0 };
-    // Each term finite: the sum stays below f64::MAX for headroom <= 1.
+    // Each term finite when the span is: the sum stays below f64::MAX for headroom <= 1.
     let (mut below, mut above) = (pad, pad + headroom * span + 2.0 * headroom * pad);
-    loop {
+    // A finite span is reached by 1075 halvings at most (the padding is then 0).
+    for _ in 0..1100 {
         let (a, b) = ((lo - below).max(-f64::MAX), (hi + above).min(f64::MAX));
         if (b - a).is_finite() {
             return Ok((a, b));
@@ -106,6 +102,9 @@ fn range(values: impl Iterator<Item = f64>, headroom: f64) -> Result<(f64, f64),
         below /= 2.0;
         above /= 2.0;
     }
+    Err(format!(
+        "its values span {lo:e} to {hi:e}, more than an axis can"
+    ))
 }
 
 /// A line plot with labelled axes and a legend, as SVG text.
