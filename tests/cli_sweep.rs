@@ -185,9 +185,20 @@ fn three_shards_in_separate_processes_equal_the_unsharded_sweep() {
         "{ise1}"
     );
     assert!(m1.join("hist-ise1.svg").exists());
-    // Box plots beside the histograms: one figure per metric, a box per joint.
-    for family in ["ec", "ise", "iae", "itae", "st", "chattering"] {
+    // Box plots beside the histograms: one figure per metric, a box per joint; each
+    // axis in the metric's unit.
+    for (family, unit) in [
+        ("ec", "N²·m²·s"),
+        ("ise", "rad²·s"),
+        ("iae", "rad·s"),
+        ("itae", "rad·s²"),
+        ("st", "s"),
+        ("chattering", "N·m/s"),
+    ] {
+        let hist = std::fs::read_to_string(m1.join(format!("hist-{family}2.svg"))).expect(family);
+        assert!(hist.contains(&format!("{family}2 ({unit})")), "{family}");
         let svg = std::fs::read_to_string(m1.join(format!("box-{family}.svg"))).expect(family);
+        assert!(svg.contains(&format!("{family} ({unit})")), "{family}");
         assert!(
             svg.contains(&format!("{family}1")) && svg.contains(&format!("{family}2")),
             "{family}: a box per joint"

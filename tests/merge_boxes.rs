@@ -1,5 +1,6 @@
-//! The merge's box plots: the summary behind each box (`BoxStats::of`, nearest-rank
-//! percentiles as the merged summary's) and a figure that draws it.
+//! The command's figures (`plot.rs`): the merge's box plots (the summary behind each box,
+//! `BoxStats::of`, nearest-rank percentiles as the merged summary's, and a figure that
+//! draws it), a line series' decimation, and axes of extreme values.
 
 #[allow(dead_code)]
 #[path = "../src/bin/slidemode/plot.rs"]
@@ -97,4 +98,31 @@ fn figures_of_extreme_values_are_drawn_or_refused_not_hung() {
         assert_eq!(e.title, "wide");
         assert!(e.message.contains("-1e308 to 1e308"), "{e}");
     }
+}
+
+/// A series of up to 2·BUCKETS points is drawn as given; a longer one keeps, per bucket of
+/// ⌈n / BUCKETS⌉ points, its lowest and highest point in x order: the band a switching
+/// signal fills, with every extreme.
+#[test]
+fn a_long_series_is_reduced_to_each_buckets_extremes() {
+    let flat: Vec<(f64, f64)> = (0..2 * plot::BUCKETS).map(|i| (i as f64, 1.0)).collect();
+    assert_eq!(plot::Series::new("s".into(), flat.clone()).points, flat);
+    // n = 9000: buckets of 10 points, a saw whose low is at k = 3 and high at k = 7.
+    let n = 10 * plot::BUCKETS;
+    let saw = |i: usize| match i % 10 {
+        3 => -1.0 - (i / 10) as f64,
+        7 => 1.0 + (i / 10) as f64,
+        _ => 0.0,
+    };
+    let points: Vec<(f64, f64)> = (0..n).map(|i| (i as f64, saw(i))).collect();
+    let got = plot::Series::new("s".into(), points).points;
+    let want: Vec<(f64, f64)> = (0..plot::BUCKETS)
+        .flat_map(|b| [10 * b + 3, 10 * b + 7])
+        .map(|i| (i as f64, saw(i)))
+        .collect();
+    assert_eq!(got, want);
+    // Falling within a bucket: the high point comes first, as in x.
+    let fall: Vec<(f64, f64)> = (0..n).map(|i| (i as f64, -saw(i))).collect();
+    let got = plot::Series::new("s".into(), fall).points;
+    assert!(got.chunks(2).all(|p| p[0].0 < p[1].0 && p[0].1 > p[1].1));
 }
