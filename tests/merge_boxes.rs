@@ -121,6 +121,14 @@ fn a_long_series_is_reduced_to_each_buckets_extremes() {
         .map(|i| (i as f64, saw(i)))
         .collect();
     assert_eq!(got, want);
+    // Of equal extremes the first is kept: a flat bucket gives its first point twice.
+    let flat: Vec<(f64, f64)> = (0..n).map(|i| (i as f64, 1.0)).collect();
+    let got = plot::Series::new("s".into(), flat).points;
+    assert!(
+        got.chunks(2)
+            .enumerate()
+            .all(|(b, p)| p == [((10 * b) as f64, 1.0); 2])
+    );
     // Falling within a bucket: the high point comes first, as in x.
     let fall: Vec<(f64, f64)> = (0..n).map(|i| (i as f64, -saw(i))).collect();
     let got = plot::Series::new("s".into(), fall).points;

@@ -391,3 +391,49 @@ pub fn boxes(title: &str, y: &str, stats: &[BoxStats]) -> Result<String, PlotErr
     }
     Ok(svg)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::range;
+
+    fn close(got: (f64, f64), want: (f64, f64)) -> bool {
+        let near = |a: f64, b: f64| (a - b).abs() <= 1e-12 * (1.0 + b.abs());
+        near(got.0, want.0) && near(got.1, want.1)
+    }
+
+    /// By hand: 5 % of the larger of the span and the magnitude each side, 1 for zeros;
+    /// the headroom adds its fraction of the span and of twice the padding above;
+    /// non-finite values are ignored, and no finite value at all is the axis of [−1, 1].
+    #[test]
+    fn the_axis_pads_five_percent_and_the_headroom_above() {
+        let r = |v: &[f64], headroom| range(v.iter().copied(), headroom).unwrap();
+        assert!(close(r(&[-1.0, 3.0], 0.0), (-1.2, 3.2)));
+        assert!(close(
+            r(&[3.0, f64::NAN, -1.0, f64::INFINITY], 0.0),
+            (-1.2, 3.2)
+        ));
+        // Above: 0.2 + 0.3 · 4 + 0.6 · 0.2 = 1.52.
+        assert!(close(r(&[-1.0, 3.0], 0.3), (-1.2, 4.52)));
+        // The magnitude, 5.05, outweighs 5 % of the span, 0.05.
+        assert!(close(r(&[100.0, 101.0], 0.0), (94.95, 106.05)));
+        assert!(close(r(&[-4.0, -4.0], 0.0), (-4.2, -3.8)));
+        assert!(close(r(&[0.0, 0.0], 0.0), (-1.0, 1.0)));
+        assert!(close(r(&[], 0.0), (-1.1, 1.1)));
+        assert!(close(r(&[f64::NAN], 0.5), (-1.1, 2.2)));
+    }
+
+    /// The span stays a finite f64: the padding is clamped at ±f64::MAX, and halved until
+    /// the span fits (for ±MAX/2 it fits only unpadded).
+    #[test]
+    fn the_axis_span_stays_finite() {
+        let m = f64::MAX;
+        let r = |v: &[f64]| range(v.iter().copied(), 0.0);
+        assert!(close(r(&[m]).unwrap(), (0.95 * m, m)));
+        assert!(close(r(&[-m]).unwrap(), (-m, -0.95 * m)));
+        assert_eq!(r(&[-m / 2.0, m / 2.0]), Ok((-m / 2.0, m / 2.0)));
+        let (a, b) = r(&[0.0, 0.75 * m]).unwrap();
+        assert!(a < 0.0 && b > 0.75 * m && (b - a).is_finite(), "{a} {b}");
+        let e = r(&[-1e308, 1e308]).unwrap_err();
+        assert!(e.contains("-1e308 to 1e308"), "{e}");
+    }
+}
