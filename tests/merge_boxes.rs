@@ -134,3 +134,94 @@ fn a_long_series_is_reduced_to_each_buckets_extremes() {
     let got = plot::Series::new("s".into(), fall).points;
     assert!(got.chunks(2).all(|p| p[0].0 < p[1].0 && p[0].1 > p[1].1));
 }
+
+/// The `<rect>`s of `svg` filled with `fill` at `opacity`, as (x, y, width, height) pixels,
+/// in drawing order.
+fn rects(svg: &str, fill: &str, opacity: &str) -> Vec<[i64; 4]> {
+    let attr = |tag: &str, name: &str| -> Option<String> {
+        let at = tag.find(&format!(" {name}=\""))? + name.len() + 3;
+        Some(tag[at..at + tag[at..].find('"')?].to_string())
+    };
+    svg.split("<rect")
+        .skip(1)
+        .map(|t| &t[..t.find('>').unwrap()])
+        .filter(|t| {
+            attr(t, "fill").as_deref() == Some(fill)
+                && attr(t, "opacity").as_deref() == Some(opacity)
+        })
+        .map(|t| ["x", "y", "width", "height"].map(|a| attr(t, a).unwrap().parse().unwrap()))
+        .collect()
+}
+
+/// Nearly equal, to `px` pixels.
+fn near(a: i64, b: f64, px: f64) -> bool {
+    (a as f64 - b).abs() <= px
+}
+
+/// A histogram's 30 bars tile the plot (x from 88 to 982 px: the 18 px margin and the 70 px
+/// label area) and count the values in each: [0, 0, 0, 10] pads to [−0.5, 10.5], bins of
+/// 11/30, so 0 falls in bin 1 and 10 in bin 28; bar heights are counts on an axis to
+/// top + top/10 + 1 (4 for a tallest count of 3, 12 for 10).
+#[test]
+fn histogram_bars_count_the_values_of_each_bin() {
+    let bars = |v: &[f64]| {
+        let svg = plot::histogram("h", "x", v, 30).unwrap();
+        let mut r = rects(&svg, "#E6194B", "1");
+        assert_eq!(
+            r.pop().map(|l| (l[2], l[3])),
+            Some((16, 12)),
+            "the legend's swatch"
+        );
+        r
+    };
+    let a = bars(&[0.0, 10.0, 0.0, 0.0]);
+    assert_eq!(a.len(), 30);
+    assert!(near(a[0][0], 88.0, 1.0), "{:?}", a[0]);
+    assert!(near(a[29][0] + a[29][2], 982.0, 1.0), "{:?}", a[29]);
+    assert!(
+        a.windows(2)
+            .all(|p| near(p[1][0], (p[0][0] + p[0][2]) as f64, 1.0))
+    );
+    assert!(a.iter().all(|r| near(r[2], 894.0 / 30.0, 1.0)));
+    let tall: Vec<usize> = (0..30).filter(|&k| a[k][3] > 0).collect();
+    assert_eq!(tall, [1, 28]);
+    assert!(
+        near(a[1][3], 3.0 * a[28][3] as f64, 2.0),
+        "{:?} {:?}",
+        a[1],
+        a[28]
+    );
+    // Ten zeros and a ten: the count-10 bar fills 10/12 of the plot's height, the count-3
+    // bar above 3/4 of it.
+    let b = bars(&[[0.0; 10].as_slice(), &[10.0]].concat());
+    assert!(near(b[1][3], 10.0 * b[28][3] as f64, 3.0));
+    let ratio = a[1][3] as f64 / b[1][3] as f64;
+    assert!((ratio - 0.75 / (10.0 / 12.0)).abs() < 0.01, "{ratio}");
+}
+
+/// Box k is centred at x = k on an axis from −0.5 to n − 0.5 (so at the centre of its nth
+/// of the plot, 108 to 982 px: the 90 px label area), half a unit wide, and labelled once.
+#[test]
+fn boxes_are_centred_on_their_labels() {
+    let stats: Vec<BoxStats> = (1..=3)
+        .map(|j| BoxStats::of(format!("iae{j}"), &[1.0, 2.0 * f64::from(j), 3.0]).unwrap())
+        .collect();
+    let svg = plot::boxes("iae", "iae (rad·s)", &stats).unwrap();
+    let boxes = rects(&svg, "#E6194B", "0.45");
+    let unit = 874.0 / 3.0;
+    assert_eq!(boxes.len(), 4, "three boxes and the legend's swatch");
+    for (k, r) in boxes[..3].iter().enumerate() {
+        assert!(
+            near(
+                2 * r[0] + r[2],
+                2.0 * (108.0 + (k as f64 + 0.5) * unit),
+                3.0
+            ),
+            "{r:?}"
+        );
+        assert!(near(r[2], unit / 2.0, 1.0), "{r:?}");
+    }
+    for j in 1..=3 {
+        assert_eq!(svg.matches(&format!(">\niae{j}\n</text>")).count(), 1, "iae{j}");
+    }
+}
