@@ -222,6 +222,10 @@ fn boxes_are_centred_on_their_labels() {
         assert!(near(r[2], unit / 2.0, 1.0), "{r:?}");
     }
     for j in 1..=3 {
-        assert_eq!(svg.matches(&format!(">\niae{j}\n</text>")).count(), 1, "iae{j}");
+        assert_eq!(
+            svg.matches(&format!(">\niae{j}\n</text>")).count(),
+            1,
+            "iae{j}"
+        );
     }
 }
