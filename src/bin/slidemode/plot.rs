@@ -431,8 +431,9 @@ mod tests {
         assert!(close(r(&[m]).unwrap(), (0.95 * m, m)));
         assert!(close(r(&[-m]).unwrap(), (-m, -0.95 * m)));
         assert_eq!(r(&[-m / 2.0, m / 2.0]), Ok((-m / 2.0, m / 2.0)));
-        let (a, b) = r(&[0.0, 0.75 * m]).unwrap();
-        assert!(a < 0.0 && b > 0.75 * m && (b - a).is_finite(), "{a} {b}");
+        // [0, 0.96 MAX]: padding 0.048 MAX each side overflows, 0.024 MAX still does
+        // (a span of 1.008 MAX), 0.012 MAX fits.
+        assert!(close(r(&[0.0, 0.96 * m]).unwrap(), (-0.012 * m, 0.972 * m)));
         let e = r(&[-1e308, 1e308]).unwrap_err();
         assert!(e.contains("-1e308 to 1e308"), "{e}");
     }
