@@ -75,13 +75,17 @@ def committed_records():
 
 
 def program(source):
-    """A file's text without its trailing unit-test module (`#[cfg(test)]` then `mod`): a
-    test added there changes no mutant, as a test added under tests/ changes none."""
+    """A file's text without its trailing unit-test module (`#[cfg(test)]` then `mod`) and
+    its comment lines (`//`, `///`, `//!` after indentation): a test added there or a
+    comment reworded changes no mutant, as a test added under tests/ changes none. (A
+    comment that adds or removes lines moves the mutants below it, whose names then no
+    longer match: those are run again.)"""
     lines = source.splitlines()
     for i, line in enumerate(lines[:-1]):
         if line == "#[cfg(test)]" and lines[i + 1].startswith("mod "):
-            return "\n".join(lines[:i]).rstrip()
-    return source.rstrip()
+            lines = lines[:i]
+            break
+    return "\n".join(l for l in lines if not l.lstrip().startswith("//")).rstrip()
 
 
 def final_verdicts():

@@ -71,12 +71,12 @@ fn err(title: &str) -> impl Fn(String) -> PlotError + '_ {
     }
 }
 
-/// The axis range of the finite `values`: padded by 5 % of their span (of their
-/// magnitude when they (nearly) coincide, so a constant series such as settling times
-/// all 0 gets a readable axis) and, above, by `headroom` (at most 1) times the span
-/// again, for a legend. plotters' tick search never ends on an axis of infinite span, so
-/// the padding is halved until the span is a finite f64; values that span more than
-/// f64::MAX themselves cannot be drawn (an error).
+/// The axis range of the finite `values`: padded each side by 5 % of the larger of their
+/// span and their magnitude (so a constant series such as settling times all 0 gets a
+/// readable axis), and above by `headroom` (at most 1) times the padded span, for a
+/// legend. plotters' tick search never ends on an axis of infinite span, so the padding
+/// is halved until the span is a finite f64; values that span more than f64::MAX
+/// themselves cannot be drawn (an error).
 fn range(values: impl Iterator<Item = f64>, headroom: f64) -> Result<(f64, f64), String> {
     let (lo, hi) = values
         .filter(|v| v.is_finite())
