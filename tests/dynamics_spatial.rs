@@ -80,6 +80,19 @@ fn transforms_are_consistent() {
     }
 }
 
+/// By hand: B turned 90° about z and moved by (1, 2, 3) in A; B's point (1, 0, 0) is
+/// R x + p = (0, 1, 0) + (1, 2, 3) in A. (Composition and inversion alone cannot tell
+/// R x + p from R x − p: both are consistent families of maps.)
+#[test]
+fn a_transform_maps_a_point_by_its_rotation_then_translation() {
+    let rz = Matrix3::new(0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0);
+    let x = Transform::new(rz, Vector3::new(1.0, 2.0, 3.0));
+    assert_eq!(
+        x.transform_point(&Vector3::new(1.0, 0.0, 0.0)),
+        Vector3::new(1.0, 3.0, 3.0)
+    );
+}
+
 #[test]
 fn cross_products_commute_with_transforms() {
     let mut rng = Rng(4);
