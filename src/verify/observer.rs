@@ -112,12 +112,14 @@ pub struct ObserverCase<const N: usize> {
 }
 
 impl<const N: usize> ObserverCase<N> {
-    fn disturbance(&self, t: f64) -> SVector<f64, N> {
+    /// The disturbance Fᵢ(t) = F0ᵢ + Aᵢ sin(ωᵢt + φᵢ).
+    pub fn disturbance(&self, t: f64) -> SVector<f64, N> {
         SVector::from_fn(|i, _| {
             self.offset[i] + self.amplitude[i] * (self.omega[i] * t + self.phase[i]).sin()
         })
     }
-    fn nominal(&self, t: f64) -> SVector<f64, N> {
+    /// The nominal acceleration aᵢ(t) = Bᵢ sin(νᵢt).
+    pub fn nominal(&self, t: f64) -> SVector<f64, N> {
         SVector::from_fn(|i, _| self.nominal_amplitude[i] * (self.nominal_omega[i] * t).sin())
     }
     /// sup|Ḟᵢ| = |Aᵢ|ωᵢ.
@@ -173,10 +175,12 @@ pub const MAX_OBSERVER_STEPS: f64 = 1e7;
 /// the exact decay when F is constant).
 ///
 /// The plant is ẋ1 = x2, ẋ2 = a(t) + F(t); the observer's ż = `state_rate(z, x, a(t))`.
-/// Step h = 0.01/max(kᵢ, ωᵢ, νᵢ, 1/horizon), horizon = `horizon`/min kᵢ (seconds if all
-/// kᵢ = 0); a case that would take more than [`MAX_OBSERVER_STEPS`] steps is a `Harness`
-/// counterexample. Tolerance per joint: 1e-8·(1 + |zᵢ| + |F̂ᵢ| + |Fᵢ| + |F̃ᵢ(0)|) (RK4's error
-/// at this step is orders of magnitude below it).
+/// It runs over T = `horizon`/min kᵢ>0 (T = `horizon` seconds if all kᵢ = 0) in T/h steps
+/// of h = 0.01/max(kᵢ, ωᵢ, νᵢ, 1/T); a case that would take more than
+/// [`MAX_OBSERVER_STEPS`] steps is a `Harness` counterexample. Tolerance per joint:
+/// 1e-8·(1 + ‖z‖∞ + |F̂ᵢ| + |Fᵢ| + |F̃ᵢ(0)|) (RK4's error at this step is orders of
+/// magnitude below it). A counterexample carries the whole case (F0, A, ω, φ, q(0), q̇(0),
+/// B, ν), so the failing run can be rebuilt.
 pub fn check_observer_case<O, const N: usize>(
     observer: &O,
     horizon: f64,
@@ -266,6 +270,11 @@ where
                     .with("F0", case.offset)
                     .with("A", case.amplitude)
                     .with("ω", case.omega)
+                    .with("φ", case.phase)
+                    .with("q(0)", case.initial.q)
+                    .with("q̇(0)", case.initial.qd)
+                    .with("B", case.nominal_amplitude)
+                    .with("ν", case.nominal_omega)
                     .with("F̃(0)", f_tilde0)
                     .with("F̃(t)", f_tilde)
             };
