@@ -851,3 +851,114 @@ fn the_harness_step_policy_by_hand() {
         "a jump above s stalled the harness"
     );
 }
+
+/// ṡ = −c·s.
+struct Proportional(f64);
+
+impl ReachingLaw<f64, 1> for Proportional {
+    type State = ();
+
+    fn rate(&self, s: &SVector<f64, 1>, _: &ReachingContext<'_, f64, 1>) -> SVector<f64, 1> {
+        SVector::from([-self.0 * s[0]])
+    }
+}
+
+/// Claims no speed (η = 0) but the band `b` and the time `t` to every ε.
+struct ClaimsBand {
+    b: f64,
+    t: Option<f64>,
+}
+
+impl ReachingGuarantee<f64> for ClaimsBand {
+    fn reaching_speed(&self, _: f64, _: f64) -> f64 {
+        0.0
+    }
+    fn is_continuous(&self) -> bool {
+        true
+    }
+    fn band(&self, _: f64, _: f64) -> Option<f64> {
+        Some(self.b)
+    }
+    fn reaching_time_bound(&self, _: f64, _: f64, _: f64, _: f64) -> Option<f64> {
+        self.t
+    }
+}
+
+/// The reaching condition sᵢṡᵢ < 0 holds from |sᵢ| > b(1 + 1e-9): a law at rest (ṡ = 0)
+/// passes at b(1 + 5e-10) and at b(1 + 1e-9) itself, and is refuted at b(1 + 2e-9) with
+/// sᵢṡᵢ = 0; a law ṡ = −cs records the slack −sᵢṡᵢ = cs² there.
+#[test]
+fn the_band_edge_by_hand() {
+    let b = 0.5;
+    let claim = ClaimsBand { b, t: None };
+    let mut report = slidemode::verify::Report::default();
+    for x in [b * (1.0 + 5e-10), b * (1.0 + 1e-9)] {
+        check_reaching_case(
+            &Proportional(0.0),
+            &claim,
+            &hand_case(x, 1.0, 0.0, 1.0),
+            400,
+            &mut report,
+        )
+        .unwrap_or_else(|c| panic!("|s| = {x}: {c}"));
+        assert!(
+            report.tally(Property::ReachingCondition).is_none(),
+            "|s| = {x} is inside"
+        );
+    }
+    let x = b * (1.0 + 2e-9);
+    let c = check_reaching_case(
+        &Proportional(0.0),
+        &claim,
+        &hand_case(-x, 1.0, 0.0, 1.0),
+        400,
+        &mut report,
+    )
+    .unwrap_err();
+    assert_eq!(c.property, Property::ReachingCondition, "{c}");
+    assert_eq!((c.measured.1, c.bound), (0.0, 0.0), "{c}");
+    assert_eq!(c.input("band b"), Some(&b.into()));
+    let mut report = slidemode::verify::Report::default();
+    check_reaching_case(
+        &Proportional(3.0),
+        &claim,
+        &hand_case(-x, 1.0, 0.0, 1.0),
+        400,
+        &mut report,
+    )
+    .unwrap();
+    let slack = min_slack(&report, Property::ReachingCondition);
+    assert!(close(slack, 3.0 * x * x, 1e-15), "{slack}");
+}
+
+/// ṡ = −s from s0 = 2 with the band b = 0.5 and f = 0.5: ε = b + f(|s0| − b) = 1.25,
+/// reached at t* = ln(2/1.25). A claim of 1 s records the slack 1 − t_before, t_before
+/// within one step (≤ 0.5 % of s, ≤ 1/400 s) before t*; a claim of 0.2 s is refuted with
+/// that ε, and a claim of 0 s or NaN outright.
+#[test]
+fn the_reaching_time_slack_and_target_by_hand() {
+    let law = Proportional(1.0);
+    let case = hand_case(2.0, 1.0, 0.0, 1.0);
+    let t_star = (2.0f64 / 1.25).ln();
+    let mut report = slidemode::verify::Report::default();
+    let claim = |t| ClaimsBand { b: 0.5, t: Some(t) };
+    check_reaching_case(&law, &claim(1.0), &case, 400, &mut report).unwrap();
+    let slack = min_slack(&report, Property::ReachingTime);
+    assert!(
+        slack >= 1.0 - t_star && slack <= 1.0 - t_star + 0.005,
+        "{slack} vs {}",
+        1.0 - t_star
+    );
+
+    let c = check_reaching_case(&law, &claim(0.2), &case, 400, &mut report).unwrap_err();
+    assert_eq!(c.property, Property::ReachingTime, "{c}");
+    assert_eq!(c.input("ε"), Some(&1.25.into()), "{c}");
+    assert_eq!(c.bound, 0.2);
+    for t in [0.0, -1.0, f64::NAN] {
+        let c = check_reaching_case(&law, &claim(t), &case, 400, &mut report).unwrap_err();
+        assert_eq!(c.property, Property::ReachingTime, "{c}");
+        assert_eq!(c.relation, slidemode::verify::Relation::Above, "{c}");
+        assert_eq!(c.measured.1.to_bits(), t.to_bits(), "{c}");
+        assert_eq!(c.input("ε"), Some(&1.25.into()), "{c}");
+    }
+}

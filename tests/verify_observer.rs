@@ -1,6 +1,8 @@
 //! Lemma 2: the disturbance observer's error decays as e^{−Kt} for a constant
 //! disturbance and stays within sup|Ḟ|/K for a bounded-rate one.
 
+mod strategy_spans;
+
 use nalgebra::{SVector, Vector2};
 use slidemode::context::{AppliedControl, Context};
 use slidemode::observers::{DisturbanceObserver, NullObserver, Observer};
@@ -9,6 +11,7 @@ use slidemode::verify::{
     Counterexample, ObserverCase, ObserverCheckConfig, ObserverGuarantee, Property, Report, Value,
     check_observer, check_observer_case,
 };
+use strategy_spans::{joints, sample, spans};
 
 #[test]
 fn lemma2_holds_for_the_paper_observer() {
@@ -89,36 +92,9 @@ fn lemma2_is_tight_for_a_constant_disturbance() {
 /// q(0) ∈ ±1, q̇(0) ∈ ±velocity, B ∈ ±nominal_acceleration, ν ∈ [0.1, 5].
 #[test]
 fn the_observer_cases_span_their_ranges() {
-    use proptest::strategy::{Strategy, ValueTree};
-    use proptest::test_runner::TestRunner;
     let config = ObserverCheckConfig::default();
-    let strategy = slidemode::verify::observer_case::<2>(&config);
-    let mut runner = TestRunner::deterministic();
-    let cases: Vec<_> = (0..300)
-        .map(|_| strategy.new_tree(&mut runner).unwrap().current())
-        .collect();
-    let spans = |what: &str, values: Vec<f64>, lo: f64, hi: f64| {
-        let (min, max) = values
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
-                (a.min(x), b.max(x))
-            });
-        assert!(
-            min >= lo && max <= hi,
-            "{what}: [{min}, {max}] outside [{lo}, {hi}]"
-        );
-        let w = hi - lo;
-        assert!(
-            min < lo + 0.1 * w && max > hi - 0.1 * w,
-            "{what}: [{min}, {max}] only"
-        );
-    };
-    let all = |f: fn(&slidemode::verify::ObserverCase<2>) -> SVector<f64, 2>| {
-        cases
-            .iter()
-            .flat_map(|c| f(c).iter().copied().collect::<Vec<_>>())
-            .collect::<Vec<_>>()
-    };
+    let cases = sample(&slidemode::verify::observer_case::<2>(&config), 300);
+    let all = |f: fn(&ObserverCase<2>) -> SVector<f64, 2>| joints(&cases, f);
     spans("F0", all(|c| c.offset), -config.offset, config.offset);
     spans(
         "A",

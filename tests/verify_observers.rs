@@ -1,6 +1,8 @@
 //! The observers' convergence claims (`ConvergenceGuarantee`): the crate's observers pass,
 //! and observers that claim more than they do are rejected with the right counterexample.
 
+mod strategy_spans;
+
 use nalgebra::{SMatrix, SVector, Vector2};
 use slidemode::context::{AppliedControl, Context};
 use slidemode::observers::NonlinearDisturbanceObserverParams;
@@ -15,6 +17,7 @@ use slidemode::verify::{
     ChenCheckConfig, ChenGuarantee, ConvergenceCheckConfig, ConvergenceClaim, ConvergenceGuarantee,
     Property, Report, check_chen_convergence, check_observer_convergence,
 };
+use strategy_spans::{joints, sample, spans};
 
 fn passes<O: ConvergenceGuarantee<f64, 2>>(o: &O, config: &ConvergenceCheckConfig) -> Report {
     let report = check_observer_convergence(o, config).unwrap_or_else(|e| panic!("{e}"));
@@ -352,4 +355,19 @@ fn a_position_only_high_gain_observer_breaks_the_measured_start_claim() {
         Property::ObserverLinearErrorDynamics | Property::ObserverExponentialEnvelope
     ));
     assert!(c.measured.1 > c.bound);
+}
+
+/// The cases check_chen_convergence draws span the configured ranges, both signs:
+/// d ∈ ±disturbance, q0 ∈ [−π, π], A ∈ ±amplitude, ω ∈ [0, omega], φ ∈ [0, 2π).
+#[test]
+fn the_chen_cases_span_their_ranges() {
+    use std::f64::consts::{PI, TAU};
+    let config = ChenCheckConfig::default();
+    let cases = sample(&slidemode::verify::chen_case::<2>(&config), 300);
+    let (d, a) = (config.disturbance, config.amplitude);
+    spans("d", joints(&cases, |c| c.disturbance), -d, d);
+    spans("q0", joints(&cases, |c| c.q0), -PI, PI);
+    spans("A", joints(&cases, |c| c.amplitude), -a, a);
+    spans("ω", joints(&cases, |c| c.omega), 0.0, config.omega);
+    spans("φ", joints(&cases, |c| c.phase), 0.0, TAU);
 }

@@ -274,3 +274,100 @@ fn skew_symmetry_by_hand() {
     };
     assert!((power - 81.0).abs() < 1e-6, "{c}");
 }
+
+/// M = I (so Ṁ = 0 exactly), C = [[0, ε], [0, 0]], G = 0: A = Ṁ − 2C has
+/// max|A + Aᵀ| = 2ε, against 1e-6·(1 + max|Ṁ| + 2·max|C|) = 1e-6·(1 + 2ε).
+struct ConstantInertia(f64);
+
+impl slidemode::model::RobotModel<f64, 2> for ConstantInertia {
+    fn mass_matrix(&self, _: &nalgebra::Vector2<f64>) -> nalgebra::Matrix2<f64> {
+        nalgebra::Matrix2::identity()
+    }
+    fn coriolis_matrix(
+        &self,
+        _: &nalgebra::Vector2<f64>,
+        _: &nalgebra::Vector2<f64>,
+    ) -> nalgebra::Matrix2<f64> {
+        nalgebra::Matrix2::new(0.0, self.0, 0.0, 0.0)
+    }
+    fn gravity(&self, _: &nalgebra::Vector2<f64>) -> nalgebra::Vector2<f64> {
+        nalgebra::Vector2::zeros()
+    }
+}
+
+#[test]
+fn the_skew_symmetry_slack_by_hand() {
+    let (q, qd) = (
+        nalgebra::Vector2::new(0.3, -1.0),
+        nalgebra::Vector2::new(2.0, 0.5),
+    );
+    let eps = 1e-7;
+    let slack = skew_symmetry_at(&ConstantInertia(eps), &q, &qd).unwrap();
+    assert!(
+        (slack - (1e-6 * (1.0 + 2.0 * eps) - 2.0 * eps)).abs() < 1e-20,
+        "{slack}"
+    );
+    let c = skew_symmetry_at(&ConstantInertia(1e-6), &q, &qd).unwrap_err();
+    assert_eq!(c.property, Property::SkewSymmetry, "{c}");
+    assert_eq!(c.measured.1, 2e-6);
+    assert!((c.bound - 1e-6 * (1.0 + 2e-6)).abs() < 1e-20, "{c}");
+}
+
+/// Ṁ comes from a central difference of step 1e-6/max(1, ‖q̇‖∞) in time, a move of at most
+/// 1e-6 rad: the Christoffel-form arm stays skew at ‖q̇‖∞ = 1000 rad/s.
+#[test]
+fn skew_symmetry_holds_at_high_speed() {
+    let model = arm(InertiaForm::Textbook, CoriolisForm::Textbook);
+    for qd in [
+        nalgebra::Vector2::new(1000.0, -300.0),
+        nalgebra::Vector2::new(-20.0, 1000.0),
+    ] {
+        let q = nalgebra::Vector2::new(0.4, 1.3);
+        skew_symmetry_at(&model, &q, &qd).unwrap_or_else(|c| panic!("{c}"));
+    }
+}
+
+/// The arm, recording every q it is evaluated at.
+struct Recording(TwoLinkArm<f64>, std::sync::Mutex<Vec<f64>>);
+
+impl slidemode::model::RobotModel<f64, 2> for Recording {
+    fn mass_matrix(&self, q: &nalgebra::Vector2<f64>) -> nalgebra::Matrix2<f64> {
+        self.1.lock().unwrap().extend(q.iter());
+        self.0.mass_matrix(q)
+    }
+    fn coriolis_matrix(
+        &self,
+        q: &nalgebra::Vector2<f64>,
+        qd: &nalgebra::Vector2<f64>,
+    ) -> nalgebra::Matrix2<f64> {
+        self.0.coriolis_matrix(q, qd)
+    }
+    fn gravity(&self, q: &nalgebra::Vector2<f64>) -> nalgebra::Vector2<f64> {
+        self.0.gravity(q)
+    }
+}
+
+/// check_mass_matrix draws each qᵢ from [−q_max, q_max], both ends reached.
+#[test]
+fn the_mass_matrix_check_samples_q_over_its_range() {
+    let model = Recording(
+        arm(InertiaForm::Textbook, CoriolisForm::Textbook),
+        Default::default(),
+    );
+    let config = ModelCheckConfig {
+        cases: 200,
+        q_max: 2.0,
+        ..Default::default()
+    };
+    check_mass_matrix(&model, &config).unwrap();
+    let q = model.1.into_inner().unwrap();
+    let (min, max) = q
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+            (a.min(x), b.max(x))
+        });
+    assert!(
+        min >= -2.0 && max <= 2.0 && min < -1.8 && max > 1.8,
+        "[{min}, {max}]"
+    );
+}

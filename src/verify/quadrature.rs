@@ -226,6 +226,31 @@ mod tests {
         );
     }
 
+    /// A jump at x = 1/3 never satisfies the halving tolerance in the panel that holds
+    /// it (the disagreement halves as the tolerance does), so that panel is bisected to
+    /// the depth limit of 60 while every other panel converges: two halves a level, far
+    /// fewer evaluations than the 4000-panel budget, and the value still ≈ 2/3.
+    #[test]
+    fn the_depth_limit_stops_a_jump_before_the_budget() {
+        let calls = core::cell::Cell::new(0);
+        let q = integrate(
+            |x: f64| {
+                calls.set(calls.get() + 1);
+                if x < 1.0 / 3.0 { 0.0 } else { 1.0 }
+            },
+            0.0,
+            1.0,
+            1e-12,
+        );
+        assert!((q.value - 2.0 / 3.0).abs() < 1e-12, "{}", q.value);
+        // The first panel, then per level the pair of halves and their converged siblings.
+        assert!(
+            calls.get() <= 5 * (1 + 4 * 61),
+            "{} evaluations: the depth limit did not stop the bisection",
+            calls.get()
+        );
+    }
+
     /// An empty or reversed interval integrates to 0.
     #[test]
     fn an_empty_interval_is_zero() {

@@ -164,7 +164,8 @@ fn jump<L: ReachingLaw<f64, N, State = ()> + ?Sized, const N: usize>(
 ///   sᵢ ≠ 0 (η = `decrease_rate`, negative inside the band);
 /// - reaching condition: sᵢṡᵢ < 0 when |sᵢ| > b(1 + 1e-9);
 /// - reaching time: from sᵢ, with the other joints frozen and F̃ = δ·signal(t, s), the RK4
-///   harness reaches |sᵢ| ≤ ε = b + f(|sᵢ| − b) in a step that starts no later than
+///   harness reaches |sᵢ| ≤ ε = b + f(|sᵢ| − b) > 0 (a claimed time ≤ 0 or NaN is
+///   refuted outright, since |sᵢ| > ε) in a step that starts no later than
 ///   (1 + 1e-4)·bound (h ≤ bound/`steps`, ≤ 0.5 % change of s and 0.005 local time
 ///   constants per step, 0.1/ω for a sinusoid; the 1e-4 covers RK4's loss of order where
 ///   r has a kink, e.g. saturation at |s| = Φ).
@@ -302,8 +303,23 @@ where
         let Some(bound) = guarantee.reaching_time_bound(k, s[i], delta, epsilon) else {
             continue;
         };
-        if !(bound > 0.0) || !(epsilon > 0.0) {
+        // ε = 0 (f = 0 on a band of 0) cannot be reached by a numerical run.
+        if !(epsilon > 0.0) {
             continue;
+        }
+        if !(bound > 0.0) {
+            // |sᵢ| > ε, so no time at all (or NaN) is a claim no run can meet.
+            return Err(base(Counterexample::new(
+                Property::ReachingTime,
+                ("claimed t(|s| ≤ ε)", bound),
+                Relation::Above,
+                0.0,
+                "0: |s0| > ε takes time",
+            ))
+            .with("joint", i as f64)
+            .with("s0", s[i])
+            .with("ε", epsilon)
+            .with("band b", b));
         }
         let signal = match case.signal {
             DisturbanceSignal::Sinusoid {

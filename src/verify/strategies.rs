@@ -227,6 +227,10 @@ mod tests {
             .flat_map(|v| v.iter().copied().collect::<std::vec::Vec<_>>())
             .collect();
         assert!(above.iter().all(|&x| x > 0.5 && x <= 10.0));
+        assert!(
+            above.contains(&(0.5 * (1.0 + 1e-12))),
+            "the level's next value is drawn"
+        );
         // No band or level: from 1e-9.
         for v in [
             draws(sliding_vector_outside::<1>(0.0, 1.0), 400),
