@@ -161,3 +161,19 @@ fn rank_one_update_removes_the_joint_direction() {
     a.sub_rank_one(&u, 1.0 / d);
     assert!(close_f(&a.apply(&s), &Force::zero(), 1e-13));
 }
+
+/// Two bodies rigidly joined carry the sum of their inertias: (I_a + I_b)v = I_a v + I_b v
+/// for every motion v (mass, first moment and rotational part all add), and `+=` agrees.
+#[test]
+fn inertias_add_as_their_momenta() {
+    let mut rng = Rng(11);
+    for _ in 0..50 {
+        let (a, b, v) = (inertia(&mut rng), inertia(&mut rng), motion(&mut rng));
+        let sum = a + b;
+        let want = a.apply(&v) + b.apply(&v);
+        assert!(close_f(&sum.apply(&v), &want, 1e-12));
+        let mut acc = a;
+        acc += b;
+        assert!(close_f(&acc.apply(&v), &want, 1e-12));
+    }
+}

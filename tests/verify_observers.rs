@@ -371,3 +371,121 @@ fn the_chen_cases_span_their_ranges() {
     spans("ω", joints(&cases, |c| c.omega), 0.0, config.omega);
     spans("φ", joints(&cases, |c| c.phase), 0.0, TAU);
 }
+
+/// Chen's NDO, recording each (t, x, q̈_d, u, a, M0, b0) its state rate is evaluated at.
+type Seen = (
+    f64,
+    Vector2<f64>,
+    Vector2<f64>,
+    Vector2<f64>,
+    Vector2<f64>,
+    Vector2<f64>,
+    SMatrix<f64, 2, 2>,
+    Vector2<f64>,
+);
+struct Watched(ChenClaims, std::sync::Mutex<Vec<Seen>>);
+
+impl Observer<f64, 2> for Watched {
+    type State = SVector<f64, 2>;
+    fn initial_state(&self, ctx: &Context<f64, 2>) -> SVector<f64, 2> {
+        self.0.initial_state(ctx)
+    }
+    fn estimate(&self, z: &SVector<f64, 2>, ctx: &Context<f64, 2>) -> SVector<f64, 2> {
+        self.0.estimate(z, ctx)
+    }
+    fn state_rate(
+        &self,
+        z: &SVector<f64, 2>,
+        ctx: &Context<f64, 2>,
+        a: &AppliedControl<f64, 2>,
+    ) -> SVector<f64, 2> {
+        let seen = (
+            ctx.t,
+            ctx.x.q,
+            ctx.x.qd,
+            ctx.xd.qdd,
+            a.u,
+            a.nominal_acceleration,
+            ctx.mass,
+            ctx.bias,
+        );
+        self.1.lock().unwrap().push(seen);
+        self.0.state_rate(z, ctx, a)
+    }
+}
+
+impl ChenGuarantee<2> for Watched {
+    fn design_gain(&self) -> SVector<f64, 2> {
+        self.0.design_gain()
+    }
+}
+
+/// A case's prescribed motion is q = q0 + A sin(ωt + φ) with its exact q̇ and q̈, and the
+/// observer sees the torque u = M0q̈ + b0 − d and the nominal acceleration
+/// M0⁻¹(u − b0) = q̈ − M0⁻¹d, at every time its state rate is evaluated.
+#[test]
+fn the_chen_case_motion_and_torque_by_hand() {
+    let c = Vector2::new(20.0, 20.0);
+    let ndo = NonlinearDisturbanceObserver::new(NonlinearDisturbanceObserverParams {
+        c,
+        initial_estimate: Vector2::zeros(),
+    })
+    .unwrap();
+    let observer = Watched(ChenClaims(ndo, c), Default::default());
+    let case = slidemode::verify::ChenCase {
+        disturbance: Vector2::new(3.0, -1.5),
+        q0: Vector2::new(0.4, -0.9),
+        amplitude: Vector2::new(0.6, -0.3),
+        omega: Vector2::new(2.0, 5.0),
+        phase: Vector2::new(0.7, 2.1),
+    };
+    let config = ChenCheckConfig {
+        horizon: 0.5,
+        ..Default::default()
+    };
+    slidemode::verify::check_chen_case(
+        &observer,
+        &paper_arm(),
+        &config,
+        &case,
+        &mut Report::default(),
+    )
+    .unwrap_or_else(|c| panic!("{c}"));
+    let seen = observer.1.into_inner().unwrap();
+    assert!(seen.len() >= 4, "{} evaluations", seen.len());
+    for (t, q, qd, qdd, u, a, m, b) in seen {
+        let arg = case.omega * t + case.phase;
+        let sin = arg.map(f64::sin);
+        let want_q = case.q0 + case.amplitude.component_mul(&sin);
+        let want_qd = case
+            .amplitude
+            .component_mul(&case.omega)
+            .component_mul(&arg.map(f64::cos));
+        let want_qdd = -case
+            .amplitude
+            .component_mul(&case.omega)
+            .component_mul(&case.omega)
+            .component_mul(&sin);
+        assert!(
+            (q - want_q).amax() < 1e-14,
+            "t = {t}: q = {q}, want {want_q}"
+        );
+        assert!(
+            (qd - want_qd).amax() < 1e-13,
+            "t = {t}: q̇ = {qd}, want {want_qd}"
+        );
+        assert!(
+            (qdd - want_qdd).amax() < 1e-12,
+            "t = {t}: q̈ = {qdd}, want {want_qdd}"
+        );
+        assert!(
+            (u - (m * qdd + b - case.disturbance)).amax() < 1e-12,
+            "t = {t}: u = {u}"
+        );
+        let want_a = qdd - m.try_inverse().unwrap() * case.disturbance;
+        assert!(
+            (a - want_a).amax() < 1e-12,
+            "t = {t}: a = {a}, want {want_a}"
+        );
+    }
+}
