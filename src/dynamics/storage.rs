@@ -92,3 +92,29 @@ impl Storage for Heap {
         std::vec![fill; n * n]
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Both storages hand out n × n elements row after row, and a write through the
+    /// mutable slice is what the shared one reads.
+    #[test]
+    fn squares_are_n_by_n_slices_of_rows() {
+        fn check<S: Storage>(n: usize) {
+            let mut sq = S::square(n, 0u32);
+            assert_eq!(sq.as_ref().len(), n * n);
+            for (k, x) in sq.as_mut().iter_mut().enumerate() {
+                *x = k as u32;
+            }
+            assert!(sq.as_ref().iter().enumerate().all(|(k, &x)| x == k as u32));
+            assert_eq!(S::buf(n, 7u8).as_ref(), std::vec![7u8; n].as_slice());
+        }
+        check::<Stack<3>>(3);
+        check::<Heap>(3);
+        // [[E; N]; N] is row-major: element (i, j) at i·N + j.
+        let mut sq = Stack::<2>::square(2, 0);
+        sq.as_mut()[1] = 5;
+        assert_eq!(sq, SquareArray([[0, 5], [0, 0]]));
+    }
+}
