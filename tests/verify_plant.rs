@@ -314,13 +314,15 @@ fn the_skew_symmetry_slack_by_hand() {
 }
 
 /// Ṁ comes from a central difference of step 1e-6/max(1, ‖q̇‖∞) in time, a move of at most
-/// 1e-6 rad: the Christoffel-form arm stays skew at ‖q̇‖∞ = 1000 rad/s.
+/// 1e-6 rad: the Christoffel-form arm stays skew at ‖q̇‖∞ = 10³ and 10⁶ rad/s (a fixed
+/// step of 1e-6 s would move q by 1 rad at 10⁶ rad/s).
 #[test]
 fn skew_symmetry_holds_at_high_speed() {
     let model = arm(InertiaForm::Textbook, CoriolisForm::Textbook);
     for qd in [
         nalgebra::Vector2::new(1000.0, -300.0),
         nalgebra::Vector2::new(-20.0, 1000.0),
+        nalgebra::Vector2::new(1e6, -3e5),
     ] {
         let q = nalgebra::Vector2::new(0.4, 1.3);
         skew_symmetry_at(&model, &q, &qd).unwrap_or_else(|c| panic!("{c}"));
