@@ -489,3 +489,76 @@ fn the_chen_case_motion_and_torque_by_hand() {
         );
     }
 }
+
+/// Estimates d̂ = 0 whatever it sees, claiming Chen's design gain c.
+struct Blind(Vector2<f64>);
+
+impl Observer<f64, 2> for Blind {
+    type State = SVector<f64, 2>;
+    fn initial_state(&self, _: &Context<f64, 2>) -> SVector<f64, 2> {
+        SVector::zeros()
+    }
+    fn estimate(&self, _: &SVector<f64, 2>, _: &Context<f64, 2>) -> SVector<f64, 2> {
+        SVector::zeros()
+    }
+    fn state_rate(
+        &self,
+        _: &SVector<f64, 2>,
+        _: &Context<f64, 2>,
+        _: &AppliedControl<f64, 2>,
+    ) -> SVector<f64, 2> {
+        SVector::zeros()
+    }
+}
+
+impl ChenGuarantee<2> for Blind {
+    fn design_gain(&self) -> SVector<f64, 2> {
+        self.0
+    }
+}
+
+/// At rest (A = 0: M0 constant, Ṁ0 = 0) an observer that never moves keeps d̃ = d, so V
+/// does not change while Chen's identity claims ΔV = −h·w, w = d̃ᵀ(2X)d̃ = 2Σdᵢ²/cᵢ: the
+/// first step is refuted with |ΔV − claim| = h·w against 1e-5·(V + 2h·w) + 1e-12, and
+/// that step's slack recorded.
+#[test]
+fn chen_identity_tolerance_and_slack_by_hand() {
+    use slidemode::model::RobotModel;
+    let c = Vector2::new(20.0, 5.0);
+    let d = Vector2::new(3.0, -1.5);
+    let case = slidemode::verify::ChenCase {
+        disturbance: d,
+        q0: Vector2::new(0.4, -0.9),
+        amplitude: Vector2::zeros(),
+        omega: Vector2::new(2.0, 5.0),
+        phase: Vector2::new(0.7, 2.1),
+    };
+    let config = ChenCheckConfig::default();
+    let mut report = Report::default();
+    let arm = paper_arm();
+    let err = slidemode::verify::check_chen_case(&Blind(c), &arm, &config, &case, &mut report)
+        .unwrap_err();
+    assert_eq!(err.property, Property::ChenLyapunovDecrease, "{err}");
+    let h = config.step;
+    let m = arm.mass_matrix(&case.q0);
+    let x = SMatrix::<f64, 2, 2>::from_diagonal(&c.map(|ci| 1.0 / ci));
+    let v = (d.transpose() * x * m * x * d)[0];
+    let w = 2.0 * (d[0] * d[0] / c[0] + d[1] * d[1] / c[1]);
+    let tol = 1e-5 * (v + 2.0 * h * w) + 1e-12;
+    assert!(
+        (err.measured.1 - h * w).abs() < 1e-15,
+        "{err}: h·w = {}",
+        h * w
+    );
+    assert!((err.bound - tol).abs() < 1e-15, "{err}: tol = {tol}");
+    let scalar = |name: &str| match err.input(name) {
+        Some(slidemode::verify::Value::Scalar(x)) => *x,
+        other => panic!("{name}: {other:?}"),
+    };
+    assert_eq!(scalar("t"), h);
+    assert!((scalar("V(t)") - v).abs() < 1e-14, "{err}");
+    assert!((scalar("claimed ΔV") + h * w).abs() < 1e-15, "{err}");
+    let tally = report.tally(Property::ChenLyapunovDecrease).unwrap();
+    assert_eq!(tally.evaluations, 1);
+    assert!((tally.min_slack - (tol - h * w)).abs() < 1e-15, "{tally:?}");
+}
