@@ -67,3 +67,41 @@ fn an_invalid_configuration_is_an_error_before_any_run() {
     let cfg = SaturatedGainCheckConfig::default();
     assert!(check_saturated_gain(&projected(), (-1.0, 10.0), &cfg).is_err());
 }
+
+/// A fixed gain K = (3, 4) over 50 ms: each joint's slack min(K − K_min, K_max − K) plus
+/// the tolerance 1e-9·(1 + K_max) by hand — at the upper end K_max = 4 the slack is the
+/// tolerance itself, 0.5e-9·K_max beyond it still passes, and a K_min 2e-9·(1 + K_max)
+/// above K1 = 3 is refuted at the lower end.
+#[test]
+fn the_interval_slack_and_tolerance_by_hand() {
+    use nalgebra::Vector2;
+    use slidemode::adaptation::FixedGain;
+    let cfg = SaturatedGainCheckConfig {
+        cases: 1,
+        horizon: 0.05,
+        ..SaturatedGainCheckConfig::default()
+    };
+    let gain = FixedGain::new(Vector2::new(3.0, 4.0)).unwrap();
+    let tol = |k_max: f64| 1e-9 * (1.0 + k_max);
+    let report = check_saturated_gain(&gain, (2.5, 4.0), &cfg).unwrap();
+    let tally = report.tally(Property::GainBounded).unwrap();
+    assert_eq!(tally.evaluations, 2 * 51, "{tally:?}");
+    assert_eq!(tally.min_slack, tol(4.0), "{tally:?}");
+    let below = 4.0 / (1.0 + 0.5e-9);
+    let report = check_saturated_gain(&gain, (2.5, below), &cfg).unwrap();
+    let slack = report.tally(Property::GainBounded).unwrap().min_slack;
+    assert!(
+        (slack - ((below - 4.0) + tol(below))).abs() < 1e-20,
+        "{slack}"
+    );
+    let k_min = 3.0 + 2.0 * tol(4.0);
+    let err = check_saturated_gain(&gain, (k_min, 4.0), &cfg).unwrap_err();
+    let c = err.counterexample().expect("a counterexample");
+    assert_eq!(
+        (c.property, c.relation, c.bound),
+        (Property::GainBounded, Relation::AtLeast, k_min),
+        "{c}"
+    );
+    assert_eq!(c.measured.1, 3.0);
+    assert_eq!(c.input("joint"), Some(&0.0.into()));
+}
