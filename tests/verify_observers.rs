@@ -562,3 +562,64 @@ fn chen_identity_tolerance_and_slack_by_hand() {
     assert_eq!(tally.evaluations, 1);
     assert!((tally.min_slack - (tol - h * w)).abs() < 1e-15, "{tally:?}");
 }
+
+/// Each observer's stated claim by hand: its order m, c_1 … c_m in the first m columns
+/// and 0 in the others, its envelope and its saturation.
+#[test]
+fn each_observer_states_its_claim_by_hand() {
+    type Claim = ConvergenceClaim<2>;
+    let linear = |order, rows: [[f64; 3]; 2], envelope, saturation| Claim::Linear {
+        order,
+        coefficients: SMatrix::from_fn(|i, k| rows[i][k]),
+        envelope,
+        saturation,
+    };
+    let claim = |o: &dyn ConvergenceGuarantee<f64, 2, State = SVector<f64, 2>>| o.convergence();
+    assert_eq!(
+        ConvergenceGuarantee::<f64, 2>::convergence(&NullObserver),
+        linear(0, [[0.0; 3]; 2], None, None)
+    );
+    let k = Vector2::new(5.0, 40.0);
+    assert_eq!(
+        claim(&DisturbanceObserver::new(k).unwrap()),
+        linear(1, [[5.0, 0.0, 0.0], [40.0, 0.0, 0.0]], Some((k, 1)), None)
+    );
+    let c = Vector2::new(20.0, 5.0);
+    let ndo = NonlinearDisturbanceObserver::new(NonlinearDisturbanceObserverParams {
+        c,
+        initial_estimate: Vector2::zeros(),
+    })
+    .unwrap();
+    assert_eq!(
+        claim(&ndo),
+        linear(1, [[20.0, 0.0, 0.0], [5.0, 0.0, 0.0]], Some((c, 1)), None)
+    );
+    // Gao's c = (3ω0, 3ω0², ω0³) at ω0 = (2, 3).
+    let w = Vector2::new(2.0, 3.0);
+    let eso = ExtendedStateObserver::new(slidemode::observers::ExtendedStateObserverParams {
+        bandwidth: w,
+    })
+    .unwrap();
+    assert_eq!(
+        ConvergenceGuarantee::<f64, 2>::convergence(&eso),
+        linear(3, [[6.0, 12.0, 8.0], [9.0, 27.0, 27.0]], Some((w, 3)), None)
+    );
+    // Freidovich & Khalil's αₖ/εᵏ at ε = 1/2; the triple-pole envelope only for α = (3, 3, 1).
+    for (alpha, envelope) in [
+        ([3.0, 3.0, 1.0], Some((Vector2::repeat(2.0), 3))),
+        ([6.0, 11.0, 6.0], None),
+    ] {
+        let hgo = HighGainObserver::new(HighGainObserverParams {
+            alpha,
+            epsilon: 0.5,
+            saturation: Some(7.0),
+            start: HighGainStart::Measured,
+        })
+        .unwrap();
+        let row = [alpha[0] * 2.0, alpha[1] * 4.0, alpha[2] * 8.0];
+        assert_eq!(
+            ConvergenceGuarantee::<f64, 2>::convergence(&hgo),
+            linear(3, [row, row], envelope, Some(7.0))
+        );
+    }
+}
