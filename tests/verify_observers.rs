@@ -623,3 +623,29 @@ fn each_observer_states_its_claim_by_hand() {
         );
     }
 }
+
+/// The cases follow the configuration: with F ≡ 0 (offset = amplitude = 0) an observer
+/// that never estimates (F̂ = 0) meets Lemma 2's claim for any rate, and with the default
+/// offsets it does not.
+#[test]
+fn the_sampled_disturbance_follows_the_configuration() {
+    let k = Vector2::repeat(40.0);
+    let claim = ConvergenceClaim::Linear {
+        order: 1,
+        coefficients: SMatrix::from_fn(|_, col| if col == 0 { 40.0 } else { 0.0 }),
+        envelope: Some((k, 1)),
+        saturation: None,
+    };
+    let quiet = ConvergenceCheckConfig {
+        cases: 8,
+        offset: 0.0,
+        amplitude: 0.0,
+        ..ConvergenceCheckConfig::default()
+    };
+    passes(&Claims(NullObserver, claim), &quiet);
+    let loud = ConvergenceCheckConfig {
+        cases: 8,
+        ..ConvergenceCheckConfig::default()
+    };
+    check_observer_convergence(&Claims(NullObserver, claim), &loud).expect_err("F̂ = 0 ≠ F");
+}
