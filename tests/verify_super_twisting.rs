@@ -66,7 +66,7 @@ fn case(
         f0,
         lipschitz,
         perturbation,
-        radius: 0.5,
+        radius: 0.25,
     }
 }
 
@@ -103,8 +103,8 @@ fn the_first_step_is_the_smallest_of_the_three_time_scales() {
     let x2 = v0 + f0;
     let root0 = lyapunov(&claim.0.p, 0.0, x2).sqrt();
     assert_eq!(root0, 2.0);
-    // r = 0.5·V0^{1/2}: the remaining bound 2(V0^{1/2} − r)/γ over 400 steps.
-    let by_bound = 2.0 * (root0 - 0.5 * root0) / gamma / 400.0;
+    // r = 0.25·V0^{1/2}: the remaining bound 2(V0^{1/2} − r)/γ over 400 steps.
+    let by_bound = 2.0 * (root0 - 0.25 * root0) / gamma / 400.0;
 
     // ṡ = ẋ2 = 0: s stays at 0 and V stays V0, so only the envelope
     // V0^{1/2} − γt/2 + 1e-3·V0^{1/2} can refute it, at t = h (γh/2 > 1e-3·V0^{1/2}).
@@ -126,7 +126,7 @@ fn the_first_step_is_the_smallest_of_the_three_time_scales() {
         ),
         "{c}"
     );
-    assert_eq!(scalar(&c, "r"), 0.5 * root0, "{c}");
+    assert_eq!(scalar(&c, "r"), 0.25 * root0, "{c}");
 
     // ṡ(0) = 0, ẋ2 = v̇ + ϱ = 6 + 4: h = 0.002·|x2|/10, then V̇ > 0 at t = h.
     let pushed = Drifts { r: -f0, w: 6.0 };
@@ -179,7 +179,7 @@ fn the_sinusoidal_perturbation_by_hand() {
     let (result, _) = run(&pushed, &claim, &c0);
     let c = result.expect_err("x2 pushed away from 0");
     let x2 = v0 + f0;
-    let bound = 2.0 * (2.0 - 1.0) / claim.0.gamma;
+    let bound = 2.0 * (2.0 - 0.5) / claim.0.gamma;
     let h = 0.002 * x2 / (6.0 + amplitude * l * phase.cos());
     assert!(close(scalar(&c, "t"), h, 1e-15), "{c}");
     let rho = amplitude * l * (omega / bound * h + phase).cos();
@@ -415,4 +415,30 @@ fn the_perturbation_integrates_to_s_by_hand() {
         );
         assert_eq!(c.bound, 0.05);
     }
+}
+
+/// A run that reaches: s stays at 0 while x2 = v + F̃ falls at 1/s from 2, so V^{1/2} = x2
+/// reaches r = 0.25·2 at t* = 1.5 s, within one step (0.002·x2 ≤ 4 ms) after which the
+/// slack bound − t is recorded, bound = 2(2 − 0.5)/γ.
+#[test]
+fn the_reaching_time_slack_by_hand() {
+    let claim = Claims(cert());
+    let falls = Drifts { r: -0.25, w: -1.0 };
+    let (result, report) = run(
+        &falls,
+        &claim,
+        &case(0.0, 1.75, 0.25, 0.0, Perturbation::Constant(0.0)),
+    );
+    result.unwrap();
+    let bound = 2.0 * (2.0 - 0.5) / claim.0.gamma;
+    let slack = report
+        .tally(Property::SuperTwistingReachingTime)
+        .unwrap()
+        .min_slack;
+    let late = (bound - 1.5) - slack;
+    assert!(
+        (0.0..=0.004).contains(&late),
+        "slack {slack}, bound − t* = {}",
+        bound - 1.5
+    );
 }
