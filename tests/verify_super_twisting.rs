@@ -127,6 +127,7 @@ fn the_first_step_is_the_smallest_of_the_three_time_scales() {
         "{c}"
     );
     assert_eq!(scalar(&c, "r"), 0.25 * root0, "{c}");
+    assert_eq!(&*c.note, "1 RK4 steps", "{c}");
 
     // ṡ(0) = 0, ẋ2 = v̇ + ϱ = 6 + 4: h = 0.002·|x2|/10, then V̇ > 0 at t = h.
     let pushed = Drifts { r: -f0, w: 6.0 };
@@ -328,7 +329,7 @@ fn ast_case(s0: f64, f0: f64, amplitude: f64, omega: f64, phase: f64) -> Adaptiv
     AdaptiveSuperTwistingCase {
         s0,
         f0,
-        lipschitz: 1.0,
+        lipschitz: 2.0,
         amplitude,
         omega,
         phase,
@@ -398,13 +399,15 @@ fn the_perturbation_integrates_to_s_by_hand() {
         alpha_rate: 0.0,
         alpha0: 0.3,
     };
-    let (s0, f0, a) = (0.1, 0.2, 0.5);
+    // aL = 0.25·2 (L = 2 in every case here).
+    let (s0, f0, a) = (0.1, 0.2, 0.25);
+    let al = a * 2.0;
     let (omega, phase) = (3.0f64, 0.4f64);
     let t = 1.0;
-    let ramp = s0 + f0 * t + a * t * t / 2.0;
+    let ramp = s0 + f0 * t + al * t * t / 2.0;
     let sine = s0
         + f0 * t
-        + a / omega * ((phase.cos() - (omega * t + phase).cos()) / omega - t * phase.sin());
+        + al / omega * ((phase.cos() - (omega * t + phase).cos()) / omega - t * phase.sin());
     for (omega, phase, expected) in [(0.0, 0.0, ramp), (omega, phase, sine)] {
         let (result, _) = run_ast(&law, &ast_case(s0, f0, a, omega, phase));
         let c = result.expect_err("s drifts outside the band");
