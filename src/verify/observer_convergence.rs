@@ -643,3 +643,19 @@ where
         check_convergence_case(observer, config, case, report)
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::truncated_exp;
+
+    /// Σ_{k<μ} x^k/k! term by term: μ = 0 is the empty sum, μ = 4 at x = 3 is
+    /// 1 + 3 + 9/2 + 27/6 = 13, and large μ tends to eˣ.
+    #[test]
+    fn the_truncated_exponential_by_hand() {
+        assert_eq!(truncated_exp(3.0, 0), 0.0);
+        assert_eq!(truncated_exp(3.0, 1), 1.0);
+        assert_eq!(truncated_exp(3.0, 2), 4.0);
+        assert_eq!(truncated_exp(3.0, 4), 13.0);
+        assert!((truncated_exp(0.5, 30) - 0.5f64.exp()).abs() < 1e-15);
+    }
+}
