@@ -2,6 +2,8 @@
 //! decrease's tolerance, the perturbations and the adaptive law's floor, band and bound,
 //! each against a value computed here from the documented formulas.
 
+mod strategy_spans;
+
 use nalgebra::{Matrix2, SVector};
 use slidemode::laws::{
     AdaptiveSuperTwistingParams, ReachingContext, ReachingLaw, SuperTwistingCertificate,
@@ -12,6 +14,7 @@ use slidemode::verify::{
     Property, Report, SuperTwistingCase, SuperTwistingCheckConfig, SuperTwistingGuarantee, Value,
     check_adaptive_super_twisting_case, check_super_twisting_case,
 };
+use strategy_spans::{sample, spans};
 
 type V1 = SVector<f64, 1>;
 
@@ -443,5 +446,106 @@ fn the_reaching_time_slack_by_hand() {
         (0.0..=0.004).contains(&late),
         "slack {slack}, bound − t* = {}",
         bound - 1.5
+    );
+}
+
+/// The cases check_super_twisting draws span their documented ranges: |s0| in `sliding`
+/// with both signs, v0 and F̃(0) in ±`integral`, L in `lipschitz` (0 about one time in
+/// five), each perturbation about a third of the time, f in `radius`.
+#[test]
+fn the_super_twisting_cases_span_their_ranges() {
+    let config = SuperTwistingCheckConfig::default();
+    let cases = sample(&slidemode::verify::super_twisting_case(&config), 600);
+    let x = config.integral;
+    spans(
+        "s0 > 0",
+        cases.iter().map(|c| c.s0).filter(|&s| s > 0.0),
+        config.sliding.0,
+        config.sliding.1,
+    );
+    spans(
+        "−s0 > 0",
+        cases.iter().map(|c| -c.s0).filter(|&s| s > 0.0),
+        config.sliding.0,
+        config.sliding.1,
+    );
+    spans("v0", cases.iter().map(|c| c.v0), -x, x);
+    spans("F̃(0)", cases.iter().map(|c| c.f0), -x, x);
+    let l: Vec<f64> = cases
+        .iter()
+        .map(|c| c.lipschitz)
+        .filter(|&l| l > 0.0)
+        .collect();
+    assert!(
+        (60..180).contains(&(cases.len() - l.len())),
+        "{} with L = 0",
+        cases.len() - l.len()
+    );
+    spans("L", l, config.lipschitz.0, config.lipschitz.1);
+    spans(
+        "f",
+        cases.iter().map(|c| c.radius),
+        config.radius.0,
+        config.radius.1,
+    );
+    let worst = cases
+        .iter()
+        .filter(|c| c.perturbation == Perturbation::WorstCase)
+        .count();
+    let sines = cases
+        .iter()
+        .filter(|c| matches!(c.perturbation, Perturbation::Sinusoid { .. }))
+        .count();
+    assert!(
+        (150..250).contains(&worst) && (150..250).contains(&sines),
+        "{worst}, {sines}"
+    );
+}
+
+/// The cases check_adaptive_super_twisting draws span theirs: |s0| in `sliding` with both
+/// signs, F̃(0) in ±`disturbance`, L in `lipschitz`, a ∈ [−1, 1], ω = 0 about one time in
+/// four else in [0.1, 10), φ ∈ [0, 2π).
+#[test]
+fn the_adaptive_super_twisting_cases_span_their_ranges() {
+    let config = AdaptiveSuperTwistingCheckConfig::default();
+    let cases = sample(
+        &slidemode::verify::adaptive_super_twisting_case(&config),
+        600,
+    );
+    let (lo, hi) = config.sliding;
+    spans(
+        "s0 > 0",
+        cases.iter().map(|c| c.s0).filter(|&s| s > 0.0),
+        lo,
+        hi,
+    );
+    spans(
+        "−s0 > 0",
+        cases.iter().map(|c| -c.s0).filter(|&s| s > 0.0),
+        lo,
+        hi,
+    );
+    let d = config.disturbance;
+    spans("F̃(0)", cases.iter().map(|c| c.f0), -d, d);
+    spans(
+        "L",
+        cases.iter().map(|c| c.lipschitz),
+        config.lipschitz.0,
+        config.lipschitz.1,
+    );
+    spans("a", cases.iter().map(|c| c.amplitude), -1.0, 1.0);
+    let ramps = cases.iter().filter(|c| c.omega == 0.0).count();
+    assert!((100..200).contains(&ramps), "{ramps} ramps");
+    spans(
+        "ω",
+        cases.iter().map(|c| c.omega).filter(|&w| w > 0.0),
+        0.1,
+        10.0,
+    );
+    spans(
+        "φ",
+        cases.iter().map(|c| c.phase),
+        0.0,
+        std::f64::consts::TAU,
     );
 }

@@ -100,9 +100,10 @@ pub use runner::{VerifyError, cases, run_cases};
 pub use saturated_gain::{SaturatedGainCase, SaturatedGainCheckConfig, check_saturated_gain};
 pub use super_twisting::{
     AdaptiveSuperTwistingCase, AdaptiveSuperTwistingCheckConfig, Perturbation, SuperTwistingCase,
-    SuperTwistingCheckConfig, SuperTwistingGuarantee, check_adaptive_super_twisting,
-    check_adaptive_super_twisting_case, check_adaptive_super_twisting_law, check_super_twisting,
-    check_super_twisting_case,
+    SuperTwistingCheckConfig, SuperTwistingGuarantee, adaptive_super_twisting_case,
+    check_adaptive_super_twisting, check_adaptive_super_twisting_case,
+    check_adaptive_super_twisting_law, check_super_twisting, check_super_twisting_case,
+    super_twisting_case,
 };
 pub use surface::{
     SurfaceCase, SurfaceCheckConfig, SurfaceGuarantee, check_surface, check_surface_case,

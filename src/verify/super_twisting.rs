@@ -111,7 +111,13 @@ pub struct SuperTwistingCase {
     pub radius: f64,
 }
 
-fn case_strategy(config: &SuperTwistingCheckConfig) -> impl Strategy<Value = SuperTwistingCase> {
+/// The strategy [`check_super_twisting`] draws from: |s0| log-uniform in `sliding`, either
+/// sign; v0, F̃(0) uniform in ±`integral`; L log-uniform in `lipschitz` (0 one time in
+/// five); the three perturbations equally often (a sinusoid's a ∈ [−1, 1], ω ∈ [0.5, 50),
+/// φ ∈ [0, 2π)); f log-uniform in `radius`. Assumes a validated config.
+pub fn super_twisting_case(
+    config: &SuperTwistingCheckConfig,
+) -> impl Strategy<Value = SuperTwistingCase> + use<> {
     let l = prop_oneof![
         4 => strategies::magnitude(config.lipschitz.0, config.lipschitz.1),
         1 => Just(0.0),
@@ -312,7 +318,7 @@ where
     G: SuperTwistingGuarantee + ?Sized,
 {
     config.validate()?;
-    let strategy = case_strategy(config);
+    let strategy = super_twisting_case(config);
     run_cases(config.cases, config.seed, &strategy, |case, report| {
         check_super_twisting_case(law, guarantee, config, case, report)
     })
@@ -514,8 +520,21 @@ where
     L: ReachingLaw<f64, 1, State = (SVector<f64, 1>, SVector<f64, 1>)> + ?Sized,
 {
     config.validate()?;
+    let strategy = adaptive_super_twisting_case(config);
+    run_cases(config.cases, config.seed, &strategy, |case, report| {
+        check_adaptive_super_twisting_case(law, params, config, case, report)
+    })
+}
+
+/// The strategy [`check_adaptive_super_twisting`] draws from: |s0| log-uniform in
+/// `sliding`, either sign; F̃(0) uniform in ±`disturbance`; L log-uniform in `lipschitz`;
+/// a ∈ [−1, 1]; ω = 0 (a ramp) one time in four, else uniform in [0.1, 10); φ ∈ [0, 2π).
+/// Assumes a validated config.
+pub fn adaptive_super_twisting_case(
+    config: &AdaptiveSuperTwistingCheckConfig,
+) -> impl Strategy<Value = AdaptiveSuperTwistingCase> + use<> {
     let d = config.disturbance;
-    let strategy = (
+    (
         strategies::magnitude(config.sliding.0, config.sliding.1),
         prop_oneof![Just(1.0), Just(-1.0)],
         -d..=d,
@@ -533,10 +552,7 @@ where
                 omega,
                 phase,
             }
-        });
-    run_cases(config.cases, config.seed, &strategy, |case, report| {
-        check_adaptive_super_twisting_case(law, params, config, case, report)
-    })
+        })
 }
 
 /// [`check_adaptive_super_twisting`] of a law against its own parameters.

@@ -1,6 +1,8 @@
 //! What a check's case strategy draws: `n` deterministic samples, and the assertion that
 //! a drawn quantity fills its documented range (both ends, within a tenth of its width).
 
+#![allow(dead_code, reason = "each test file uses the helpers it needs")]
+
 use proptest::strategy::{Strategy, ValueTree};
 use proptest::test_runner::TestRunner;
 
