@@ -256,26 +256,21 @@ impl ConvergenceCheckConfig {
     }
 }
 
-/// F(t), Ḟ(t), F̈(t) of a case with amplitudes `amplitude`.
-#[allow(clippy::needless_range_loop, reason = "three vectors filled per joint")]
+/// F(t) and Ḟ(t) of `case` with its amplitudes replaced by `amplitude` (clipped for a
+/// finite-time claim): F = F0 + A sin(ωt + φ), Ḟ = Aω cos(ωt + φ).
 fn disturbance<const N: usize>(
     case: &ObserverCase<N>,
     amplitude: &SVector<f64, N>,
     t: f64,
-) -> [SVector<f64, N>; 3] {
-    let mut out = [SVector::zeros(); 3];
-    for i in 0..N {
-        let (a, w) = (amplitude[i], case.omega[i]);
-        let arg = w * t + case.phase[i];
-        out[0][i] = case.offset[i] + a * arg.sin();
-        out[1][i] = a * w * arg.cos();
-        out[2][i] = -a * w * w * arg.sin();
-    }
-    out
-}
-
-fn nominal<const N: usize>(case: &ObserverCase<N>, t: f64) -> SVector<f64, N> {
-    SVector::from_fn(|i, _| case.nominal_amplitude[i] * (case.nominal_omega[i] * t).sin())
+) -> [SVector<f64, N>; 2] {
+    let case = ObserverCase {
+        amplitude: *amplitude,
+        ..*case
+    };
+    let rate = SVector::from_fn(|i, _| {
+        amplitude[i] * case.omega[i] * (case.omega[i] * t + case.phase[i]).cos()
+    });
+    [case.disturbance(t), rate]
 }
 
 /// One simulation of the observer on ẋ2 = a + F (M0 = I, b0 = 0, so u = a), with an
@@ -311,7 +306,7 @@ where
     let x0 = case.initial;
     let mut y = (x0, observer.initial_state(&ctx_at(0.0, &x0)), extra0);
     let mut deriv = |t: f64, y: &(JointState<f64, N>, O::State, E)| {
-        let a = nominal(case, t);
+        let a = case.nominal(t);
         let applied = AppliedControl {
             u: a,
             nominal_acceleration: a,
