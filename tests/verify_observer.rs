@@ -150,8 +150,7 @@ impl ObserverGuarantee<f64, 2> for ClaimsRate {
 
 /// The simulated horizon is `horizon`/min k at the step 0.01/max(k, ω, ν, 1/horizon): with
 /// k = 40, ω = 1 and ν ≤ 5, 0.125 s at h = 2.5e-4, so each case evaluates Lemma 2 at every
-/// step for both joints. A claimed k = 1e-12 (a horizon of 5·10¹² s) is refused before
-/// simulating, a `Harness` counterexample.
+/// step for both joints (the step budget's refusal: `the_step_count_by_hand`).
 #[test]
 fn the_simulated_horizon_follows_the_claimed_rate() {
     let config = ObserverCheckConfig {
@@ -172,11 +171,6 @@ fn the_simulated_horizon_follows_the_claimed_rate() {
         .unwrap()
         .evaluations;
     assert_eq!(evaluations, 2 * steps);
-    let slow = ClaimsRate(observer, 1e-12);
-    let err = check_observer(&slow, &config).unwrap_err();
-    let c = err.counterexample().expect("a counterexample");
-    assert_eq!(c.property, Property::Harness);
-    assert!(c.measured.1 > slidemode::verify::MAX_OBSERVER_STEPS, "{c}");
 }
 
 /// F(t) = F0 + A sin(ωt + φ) and a(t) = B sin(νt), joint by joint.
@@ -264,8 +258,10 @@ fn the_step_count_by_hand() {
     check_observer_case::<_, 2>(&NullObserver, 100.0, &case, &mut report).unwrap();
     let tally = report.tally(Property::ObserverErrorBound).unwrap();
     assert_eq!(tally.evaluations, 200);
-    // A claimed rate of 1e-12 would run 5/1e-12 s at h = 0.01/max(ω = 3, ν): refused.
-    let slow = ClaimsRate(DisturbanceObserver::uniform(40.0).unwrap(), 1e-12);
+    // A claimed rate of 7.5e-5 would run T = 5/7.5e-5 s at h = 0.01/max(ω = 3, ν): 2·10⁷
+    // steps, refused before the run (twice the budget: a run that short would pass, so
+    // a budget that failed to refuse it shows here rather than as a hang).
+    let slow = ClaimsRate(DisturbanceObserver::uniform(40.0).unwrap(), 7.5e-5);
     let c = check_observer_case(
         &slow,
         5.0,
@@ -274,10 +270,7 @@ fn the_step_count_by_hand() {
     )
     .unwrap_err();
     assert_eq!(c.property, Property::Harness, "{c}");
-    assert!(
-        (c.measured.1 - 5e12 / (0.01 / 3.0)).abs() <= 1e-15 * c.measured.1,
-        "{c}"
-    );
+    assert!((c.measured.1 - 2e7).abs() <= 1e-8 * c.measured.1, "{c}");
 }
 
 /// ż = 0 from z(0) = 2 and F̂ = 3 + d·t, whatever the measurements, claiming rate `k`.
