@@ -549,3 +549,26 @@ fn the_adaptive_super_twisting_cases_span_their_ranges() {
         std::f64::consts::TAU,
     );
 }
+
+/// A run still short of r after 400 000 steps gives up: with 4·10⁹ steps per bound the
+/// step is its floor 1e-9·bound, and x2 falling at 1/s is 15 ms along when the count runs
+/// out, far from r (at 1.5 s).
+#[test]
+fn a_run_gives_up_after_400_000_steps() {
+    let claim = Claims(cert());
+    let falls = Drifts { r: -0.25, w: -1.0 };
+    let config = SuperTwistingCheckConfig {
+        steps: 4_000_000_000,
+        ..SuperTwistingCheckConfig::default()
+    };
+    let c0 = case(0.0, 1.75, 0.25, 0.0, Perturbation::Constant(0.0));
+    let c = check_super_twisting_case(&falls, &claim, &config, &c0, &mut Report::default())
+        .unwrap_err();
+    assert_eq!(c.property, Property::SuperTwistingReachingTime, "{c}");
+    assert_eq!(&*c.note, "400001 RK4 steps", "{c}");
+    let bound = 2.0 * (2.0 - 0.5) / claim.0.gamma;
+    assert!(
+        (scalar(&c, "t") - 400_001.0 * 1e-9 * bound).abs() < 1e-9,
+        "{c}"
+    );
+}

@@ -202,7 +202,8 @@ fn rho(
 /// tolerance 1e-9), and V^{1/2}(t) must stay under the envelope V0^{1/2} − γt/2 (plus
 /// 1e-3·V0^{1/2} for the discrete sgn), so r is reached within 2(V0^{1/2} − r)/γ.
 /// Steps: the smallest of (remaining bound)/steps, 0.002·z/|ẋ2| and 0.002·z²/|ṡ|,
-/// z = max(|s|^{1/2}, |x2|).
+/// z = max(|s|^{1/2}, |x2|), at least 1e-9·bound; a run still short of r after 400 000
+/// steps is a `SuperTwistingReachingTime` counterexample that notes its step count.
 pub fn check_super_twisting_case<L, G>(
     law: &L,
     guarantee: &G,
