@@ -649,3 +649,48 @@ fn the_sampled_disturbance_follows_the_configuration() {
     };
     check_observer_convergence(&Claims(NullObserver, claim), &loud).expect_err("F̂ = 0 ≠ F");
 }
+
+/// A claimed pole at 0 (c_1 = 0: an infinite horizon) or near it (c_1 = 1e-12: 5·10¹² s)
+/// is refused before the run with its step count, T/h at h = 0.01/max(1, c^{1/k}, ω, ν),
+/// rather than simulated for ever — as it was for a DO of gain 1e-12, whose claim is
+/// true and so never refuted along the way.
+#[test]
+fn a_claimed_pole_near_zero_is_refused_not_simulated() {
+    let case = slidemode::verify::ObserverCase {
+        offset: Vector2::new(1.0, -2.0),
+        amplitude: Vector2::zeros(),
+        omega: Vector2::new(2.0, 3.0),
+        phase: Vector2::zeros(),
+        initial: slidemode::state::JointState::new(Vector2::zeros(), Vector2::zeros()),
+        nominal_amplitude: Vector2::zeros(),
+        nominal_omega: Vector2::new(0.5, 0.25),
+    };
+    let config = ConvergenceCheckConfig::default();
+    let slow = DisturbanceObserver::<f64, 2>::uniform(1e-12).unwrap();
+    let c =
+        slidemode::verify::check_convergence_case(&slow, &config, &case, &mut Report::default())
+            .unwrap_err();
+    assert_eq!(c.property, Property::Harness, "{c}");
+    for (c1, steps) in [
+        (0.0, f64::INFINITY),
+        (1e-12, (5.0f64 / 1e-12 / (0.01 / 3.0)).ceil()),
+    ] {
+        let claim = ConvergenceClaim::Linear {
+            order: 1,
+            coefficients: SMatrix::from_fn(|_, k| if k == 0 { c1 } else { 0.0 }),
+            envelope: None,
+            saturation: None,
+        };
+        let observer = Claims(DisturbanceObserver::<f64, 2>::uniform(40.0).unwrap(), claim);
+        let c = slidemode::verify::check_convergence_case(
+            &observer,
+            &config,
+            &case,
+            &mut Report::default(),
+        )
+        .unwrap_err();
+        assert_eq!(c.property, Property::Harness, "{c}");
+        assert_eq!(c.measured.1, steps, "c1 = {c1}: {c}");
+        assert_eq!(c.bound, slidemode::verify::MAX_OBSERVER_STEPS);
+    }
+}

@@ -168,7 +168,8 @@ pub fn observer_case<const N: usize>(
         )
 }
 
-/// The most RK4 steps [`check_observer_case`] takes on one case (10⁷: seconds).
+/// The most RK4 steps [`check_observer_case`] and
+/// [`check_convergence_case`](super::check_convergence_case) take on one case (10⁷: seconds).
 pub const MAX_OBSERVER_STEPS: f64 = 1e7;
 
 /// Simulates the observer on one case and checks Lemma 2's bound at every RK4 step (and

@@ -9,7 +9,7 @@
 //! random cases as `check_observer` (ẋ2 = a(t) + F(t), F = F0 + A sin(ωt + φ)).
 
 use super::counterexample::{Counterexample, Property, Relation, Report};
-use super::observer::{ObserverCase, observer_case};
+use super::observer::{MAX_OBSERVER_STEPS, ObserverCase, observer_case};
 use super::runner::{VerifyError, cases, run_cases};
 use crate::context::{AppliedControl, Context};
 use crate::error::{ParamError, check};
@@ -275,7 +275,9 @@ fn disturbance<const N: usize>(
 
 /// One simulation of the observer on ẋ2 = a + F (M0 = I, b0 = 0, so u = a), with an
 /// extra state of type `E` integrated alongside; `visit(t, F, F̂, z_scale, extra)` runs
-/// after every step and may stop the run with a counterexample.
+/// after every step and may stop the run with a counterexample. A run of more than
+/// [`MAX_OBSERVER_STEPS`] steps (a claimed pole near 0, or a settling time that long) is a
+/// `Harness` counterexample before it starts.
 #[allow(clippy::too_many_arguments)]
 fn simulate<O, E, const N: usize>(
     observer: &O,
@@ -318,8 +320,20 @@ where
             extra_rate(t, &y.2),
         ))
     };
-    let steps = (t_end / h).ceil() as u64;
-    for k in 0..steps {
+    let steps = (t_end / h).ceil();
+    if !(steps <= MAX_OBSERVER_STEPS) {
+        return Err(Counterexample::new(
+            Property::Harness,
+            ("RK4 steps", steps),
+            Relation::AtMost,
+            MAX_OBSERVER_STEPS,
+            "the step budget",
+        )
+        .with("T", t_end)
+        .with("h", h)
+        .note("the claim's time scales make the simulated horizon too long"));
+    }
+    for k in 0..steps as u64 {
         let t = k as f64 * h;
         let Ok(next) = rk4_step(&mut deriv, t, &y, h);
         y = next;
@@ -614,7 +628,9 @@ where
 /// observer and the claimed error ODE together; every step F̂ must equal the claim's
 /// F − e_m to `tolerance`·(1 + |z| + |F| + |F̃(0)|), and for a constant F stay within the
 /// envelope. Finite-time claims: RK4 at `step`, F's amplitude clipped to |F^{(n)}| ≤ L;
-/// every step after the claimed T, |F̃ᵢ| ≤ `band_factor`·Lᵢ·hⁿ.
+/// every step after the claimed T, |F̃ᵢ| ≤ `band_factor`·Lᵢ·hⁿ. A case that would take
+/// more than [`MAX_OBSERVER_STEPS`] steps (a claimed c_m near 0 makes the horizon
+/// `horizon`/c_m^{1/m} that long) is a `Harness` counterexample, not a hang.
 ///
 /// ```
 /// use slidemode::observers::ExtendedStateObserver;
