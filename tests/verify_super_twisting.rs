@@ -1,6 +1,7 @@
 //! The super-twisting checkers by hand: one case at a time, the step, the envelope, the
-//! decrease's tolerance, the perturbations and the adaptive law's floor, band and bound,
-//! each against a value computed here from the documented formulas.
+//! decrease's tolerance, the reaching-time slack and the step cap, the perturbations and
+//! the adaptive law's floor, band and bound, each against a value computed here from the
+//! documented formulas; and the ranges the two case strategies draw.
 
 mod strategy_spans;
 
