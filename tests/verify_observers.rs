@@ -694,3 +694,28 @@ fn a_claimed_pole_near_zero_is_refused_not_simulated() {
         assert_eq!(c.bound, slidemode::verify::MAX_OBSERVER_STEPS);
     }
 }
+
+/// A linear claim runs over T = `horizon`/min c_m^{1/m} at h = min(0.01/max(1, c_k^{1/k},
+/// ω, ν), T/100), checking each joint at every step: Lemma 2's DO of gain 40 over
+/// 5/40 s at h = 0.01/40, 500 steps.
+#[test]
+fn the_linear_claims_horizon_and_step_by_hand() {
+    let case = slidemode::verify::ObserverCase {
+        offset: Vector2::new(1.0, -2.0),
+        amplitude: Vector2::new(0.5, 0.0),
+        omega: Vector2::new(2.0, 3.0),
+        phase: Vector2::zeros(),
+        initial: slidemode::state::JointState::new(Vector2::zeros(), Vector2::zeros()),
+        nominal_amplitude: Vector2::new(1.0, 2.0),
+        nominal_omega: Vector2::new(0.5, 0.25),
+    };
+    let mut report = Report::default();
+    let config = ConvergenceCheckConfig::default();
+    let dobs = DisturbanceObserver::<f64, 2>::uniform(40.0).unwrap();
+    slidemode::verify::check_convergence_case(&dobs, &config, &case, &mut report)
+        .unwrap_or_else(|c| panic!("{c}"));
+    let steps = (5.0f64 / 40.0 / (0.01 / 40.0)).ceil() as u64;
+    assert_eq!(steps, 500);
+    let tally = report.tally(Property::ObserverLinearErrorDynamics).unwrap();
+    assert_eq!(tally.evaluations, 2 * steps);
+}
