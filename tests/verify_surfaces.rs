@@ -3,6 +3,9 @@
 //! (an overclaimed time, a wrong sliding velocity, a wrong ψ) are rejected with the
 //! counterexample naming the broken claim.
 
+mod strategy_spans;
+use strategy_spans::{joints, sample, spans};
+
 use approx::assert_relative_eq;
 use slidemode::context::Context;
 use slidemode::surfaces::*;
@@ -548,4 +551,46 @@ fn an_early_arrival_at_the_origin_is_rejected() {
     // At t_end ≈ 0.25·(1 + 1e-3), e1 ≈ 0.25 of the way: well outside the band 0.
     assert!((c.measured.1 - 0.25).abs() < 1e-3, "{c}");
     assert_eq!(c.input("band"), Some(&0.0.into()));
+}
+
+/// The cases check_surface draws span their documented ranges: each joint picked, |e1| in
+/// `e1` and |e2| in `e2` with both signs (e2 = 0 about one time in four), ζ in ±`zeta`,
+/// ë1 in ±`acceleration`.
+#[test]
+fn the_surface_cases_span_their_ranges() {
+    let config = slidemode::verify::SurfaceCheckConfig::default();
+    let cases = sample(&slidemode::verify::surface_case::<2>(&config), 600);
+    assert!(cases.iter().any(|c| c.joint == 0) && cases.iter().any(|c| c.joint == 1));
+    assert!(cases.iter().all(|c| c.joint < 2));
+    let e1 = joints(&cases, |c| c.e1);
+    spans(
+        "e1 > 0",
+        e1.iter().copied().filter(|&x| x > 0.0),
+        config.e1.0,
+        config.e1.1,
+    );
+    spans(
+        "−e1 > 0",
+        e1.iter().map(|x| -x).filter(|&x| x > 0.0),
+        config.e1.0,
+        config.e1.1,
+    );
+    let e2 = joints(&cases, |c| c.e2);
+    let zero = e2.iter().filter(|&&x| x == 0.0).count();
+    assert!((200..400).contains(&zero), "{zero} of 1200 e2 = 0");
+    spans(
+        "e2 > 0",
+        e2.iter().copied().filter(|&x| x > 0.0),
+        config.e2.0,
+        config.e2.1,
+    );
+    spans(
+        "−e2 > 0",
+        e2.iter().map(|x| -x).filter(|&x| x > 0.0),
+        config.e2.0,
+        config.e2.1,
+    );
+    spans("ζ", joints(&cases, |c| c.zeta), -config.zeta, config.zeta);
+    let a = config.acceleration;
+    spans("ë1", joints(&cases, |c| c.acceleration), -a, a);
 }
