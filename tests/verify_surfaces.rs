@@ -4,12 +4,12 @@
 //! counterexample naming the broken claim.
 
 mod strategy_spans;
-use strategy_spans::{joints, sample, spans};
 
 use approx::assert_relative_eq;
 use slidemode::context::Context;
 use slidemode::surfaces::*;
 use slidemode::verify::{Property, SurfaceCheckConfig, SurfaceGuarantee, check_surface};
+use strategy_spans::{joints, sample, spans};
 
 fn config() -> SurfaceCheckConfig {
     SurfaceCheckConfig::default()
