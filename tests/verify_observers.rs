@@ -718,4 +718,49 @@ fn the_linear_claims_horizon_and_step_by_hand() {
     assert_eq!(steps, 500);
     let tally = report.tally(Property::ObserverLinearErrorDynamics).unwrap();
     assert_eq!(tally.evaluations, 2 * steps);
+    // A horizon of 0.01 time constants: T/100 = 2.5e-6 s is the smaller step, 100 steps.
+    let short = ConvergenceCheckConfig {
+        horizon: 0.01,
+        ..config
+    };
+    let mut report = Report::default();
+    slidemode::verify::check_convergence_case(&dobs, &short, &case, &mut report)
+        .unwrap_or_else(|c| panic!("{c}"));
+    let tally = report.tally(Property::ObserverLinearErrorDynamics).unwrap();
+    assert_eq!(tally.evaluations, 2 * 100);
+}
+
+/// The claimed error starts from F̃(0) = F(0) − F̂(0): Chen's NDO started from an estimate
+/// d̂(0) ≠ 0 meets its claim (m = 1, c_1 = c) only from that difference.
+#[test]
+fn the_claimed_error_starts_from_the_initial_estimate() {
+    let case = slidemode::verify::ObserverCase {
+        offset: Vector2::new(1.0, -2.0),
+        amplitude: Vector2::new(0.5, 0.0),
+        omega: Vector2::new(2.0, 3.0),
+        phase: Vector2::zeros(),
+        initial: slidemode::state::JointState::new(Vector2::zeros(), Vector2::zeros()),
+        nominal_amplitude: Vector2::new(1.0, 2.0),
+        nominal_omega: Vector2::new(0.5, 0.25),
+    };
+    let ndo = NonlinearDisturbanceObserver::new(NonlinearDisturbanceObserverParams {
+        c: Vector2::new(20.0, 5.0),
+        initial_estimate: Vector2::new(4.0, 3.0),
+    })
+    .unwrap();
+    let mut report = Report::default();
+    slidemode::verify::check_convergence_case(
+        &ndo,
+        &ConvergenceCheckConfig::default(),
+        &case,
+        &mut report,
+    )
+    .unwrap_or_else(|c| panic!("{c}"));
+    assert!(
+        report
+            .tally(Property::ObserverLinearErrorDynamics)
+            .unwrap()
+            .evaluations
+            > 0
+    );
 }
