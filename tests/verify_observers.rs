@@ -666,6 +666,25 @@ fn a_claimed_pole_near_zero_is_refused_not_simulated() {
         nominal_omega: Vector2::new(0.5, 0.25),
     };
     let config = ConvergenceCheckConfig::default();
+    // First a claim just over the budget (c_1 = 7.5e-5: 1500/c_1 = 2·10⁷ steps), whose run
+    // would end in seconds: a budget that failed to refuse fails here, before the cases
+    // below, which without a budget would run for ever.
+    let over = ConvergenceClaim::Linear {
+        order: 1,
+        coefficients: SMatrix::from_fn(|_, k| if k == 0 { 7.5e-5 } else { 0.0 }),
+        envelope: None,
+        saturation: None,
+    };
+    let observer = Claims(DisturbanceObserver::<f64, 2>::uniform(40.0).unwrap(), over);
+    let c = slidemode::verify::check_convergence_case(
+        &observer,
+        &config,
+        &case,
+        &mut Report::default(),
+    )
+    .unwrap_err();
+    assert_eq!(c.property, Property::Harness, "{c}");
+    assert!((c.measured.1 - 2e7).abs() <= 1.0, "{c}");
     let slow = DisturbanceObserver::<f64, 2>::uniform(1e-12).unwrap();
     let c =
         slidemode::verify::check_convergence_case(&slow, &config, &case, &mut Report::default())
