@@ -667,32 +667,13 @@ fn a_claimed_pole_near_zero_is_refused_not_simulated() {
     };
     let config = ConvergenceCheckConfig::default();
     // First a claim just over the budget (c_1 = 7.5e-5: 1500/c_1 = 2·10⁷ steps), whose run
-    // would end in seconds: a budget that failed to refuse fails here, before the cases
-    // below, which without a budget would run for ever.
-    let over = ConvergenceClaim::Linear {
-        order: 1,
-        coefficients: SMatrix::from_fn(|_, k| if k == 0 { 7.5e-5 } else { 0.0 }),
-        envelope: None,
-        saturation: None,
-    };
-    let observer = Claims(DisturbanceObserver::<f64, 2>::uniform(40.0).unwrap(), over);
-    let c = slidemode::verify::check_convergence_case(
-        &observer,
-        &config,
-        &case,
-        &mut Report::default(),
-    )
-    .unwrap_err();
-    assert_eq!(c.property, Property::Harness, "{c}");
-    assert!((c.measured.1 - 2e7).abs() <= 1.0, "{c}");
-    let slow = DisturbanceObserver::<f64, 2>::uniform(1e-12).unwrap();
-    let c =
-        slidemode::verify::check_convergence_case(&slow, &config, &case, &mut Report::default())
-            .unwrap_err();
-    assert_eq!(c.property, Property::Harness, "{c}");
+    // would end in seconds: a budget that failed to refuse fails there, before the cases
+    // after it, which without a budget would run for ever.
+    let steps_at = |c1: f64| (5.0 / c1 / (0.01 / 3.0)).ceil();
     for (c1, steps) in [
+        (7.5e-5, steps_at(7.5e-5)),
         (0.0, f64::INFINITY),
-        (1e-12, (5.0f64 / 1e-12 / (0.01 / 3.0)).ceil()),
+        (1e-12, steps_at(1e-12)),
     ] {
         let claim = ConvergenceClaim::Linear {
             order: 1,
@@ -712,6 +693,12 @@ fn a_claimed_pole_near_zero_is_refused_not_simulated() {
         assert_eq!(c.measured.1, steps, "c1 = {c1}: {c}");
         assert_eq!(c.bound, slidemode::verify::MAX_OBSERVER_STEPS);
     }
+    assert!((steps_at(7.5e-5) - 2e7).abs() <= 1.0);
+    let slow = DisturbanceObserver::<f64, 2>::uniform(1e-12).unwrap();
+    let c =
+        slidemode::verify::check_convergence_case(&slow, &config, &case, &mut Report::default())
+            .unwrap_err();
+    assert_eq!(c.property, Property::Harness, "{c}");
 }
 
 /// A linear claim runs over T = `horizon`/min c_m^{1/m} at h = min(0.01/max(1, c_k^{1/k},
