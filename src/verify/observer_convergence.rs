@@ -37,7 +37,8 @@ pub enum ConvergenceClaim<const N: usize> {
     Linear {
         /// m.
         order: usize,
-        /// c_1 … c_m per joint (row i, columns 0 … m − 1; the rest 0).
+        /// c_1 … c_m per joint (row i, columns 0 … m − 1; the rest are not read, and 0 in
+        /// the crate's own claims).
         coefficients: SMatrix<f64, N, MAX_LINEAR_ORDER>,
         /// For a constant F: |F̃ᵢ(t)| ≤ |F̃ᵢ(0)|·e^{−λᵢt}·Σ_{k<μ}(λᵢt)^k/k! (an m-fold pole
         /// at −λᵢ when μ = m), as (λ, μ).
