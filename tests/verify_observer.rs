@@ -351,13 +351,12 @@ fn the_exact_decay_slack_by_hand() {
     };
     let mut report = Report::default();
     check_observer_case(&observer, 10.0, &case1(5.0, 0.0, 0.1), &mut report).unwrap();
-    // h = 0.01/max(ω = 0.1, ν = 0.5, 1/10) = 0.02 s over 10 s.
-    let (mut t, h) = (0.0, 0.01 / 0.5);
-    while t < 10.0 {
-        t += h;
-    }
+    // h = 0.01/max(ω = 0.1, ν = 0.5, 1/10) = 0.02 s over 10 s: 500 steps, the last at
+    // t = 500·h.
+    let t = 500.0 * (0.01 / 0.5);
     let tol = 1e-8 * (1.0 + 2.0 + (3.0 + 1e-9 * t) + 5.0 + 2.0);
     let tally = report.tally(Property::ObserverExponentialDecay).unwrap();
+    assert_eq!(tally.evaluations, 500);
     assert!(
         (tally.min_slack - (tol - 1e-9 * t)).abs() < 1e-15,
         "{tally:?}: t = {t}"

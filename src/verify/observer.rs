@@ -176,7 +176,7 @@ pub const MAX_OBSERVER_STEPS: f64 = 1e7;
 /// the exact decay when F is constant).
 ///
 /// The plant is ẋ1 = x2, ẋ2 = a(t) + F(t); the observer's ż = `state_rate(z, x, a(t))`.
-/// It runs over T = `horizon`/min kᵢ>0 (T = `horizon` seconds if all kᵢ = 0) in T/h steps
+/// It runs over T = `horizon`/min kᵢ>0 (T = `horizon` seconds if all kᵢ = 0) in ⌈T/h⌉ steps
 /// of h = 0.01/max(kᵢ, ωᵢ, νᵢ, 1/T); a case that would take more than
 /// [`MAX_OBSERVER_STEPS`] steps is a `Harness` counterexample. Tolerance per joint:
 /// 1e-8·(1 + ‖z‖∞ + |F̂ᵢ| + |Fᵢ| + |F̃ᵢ(0)|) (RK4's error at this step is orders of
@@ -247,11 +247,12 @@ where
             observer.state_rate(&y.1, &ctx_at(t, &y.0), &applied),
         ))
     };
-    let mut t = 0.0;
-    while t < t_end {
-        let Ok(next) = rk4_step(&mut deriv, t, &y, h);
+    // Counted steps at t = n·h (no accumulated t, and a bound no edit of it can lift).
+    let n_steps = steps.ceil() as usize;
+    for n in 0..n_steps {
+        let Ok(next) = rk4_step(&mut deriv, n as f64 * h, &y, h);
         y = next;
-        t += h;
+        let t = (n + 1) as f64 * h;
         let (x, z) = (&y.0, &y.1);
         let z_scale = z.values().fold(0.0, |m: f64, v| m.max(v.abs()));
 
