@@ -962,3 +962,49 @@ fn the_reaching_time_slack_and_target_by_hand() {
         assert_eq!(c.input("ε"), Some(&1.25.into()), "{c}");
     }
 }
+
+/// The reaching run applies the worst case against the motion: ṡ = −s + δ sgn s with
+/// δ = 0.6 from s0 = 2 to ε = 1.25 takes t* = ln(1.4/0.65) ≈ 0.767 s (ln 1.6 ≈ 0.470 s
+/// undisturbed, ln(2.6/1.85) ≈ 0.340 s with the disturbance helping), so a claim of 0.8 s
+/// holds with slack 0.8 − t_before (t_before within one step of t*) and 0.6 s is refuted.
+#[test]
+fn the_reaching_run_meets_the_worst_case_disturbance() {
+    let law = Proportional(1.0);
+    let case = hand_case(2.0, 1.0, 0.6, 1.0);
+    let claim = |t| ClaimsBand { b: 0.5, t: Some(t) };
+    let t_star = (1.4f64 / 0.65).ln();
+    let mut report = slidemode::verify::Report::default();
+    check_reaching_case(&law, &claim(0.8), &case, 400, &mut report).unwrap();
+    let slack = min_slack(&report, Property::ReachingTime);
+    assert!(
+        slack >= 0.8 - t_star && slack <= 0.8 - t_star + 0.005,
+        "{slack} vs {}",
+        0.8 - t_star
+    );
+    let c = check_reaching_case(&law, &claim(0.6), &case, 400, &mut report).unwrap_err();
+    assert_eq!(c.property, Property::ReachingTime, "{c}");
+    assert_eq!(c.bound, 0.6);
+}
+
+/// ε = 0 (a band of 0 and a target fraction of 0) is a band no numerical run reaches
+/// (ṡ = −s only tends to 0): the reaching time is not simulated, and the pointwise
+/// properties are still checked.
+#[test]
+fn a_target_band_of_zero_is_not_simulated() {
+    let law = Proportional(1.0);
+    let mut case = hand_case(2.0, 1.0, 0.0, 1.0);
+    case.target_fraction = 0.0;
+    let claim = ClaimsBand {
+        b: 0.0,
+        t: Some(1.0),
+    };
+    let mut report = slidemode::verify::Report::default();
+    check_reaching_case(&law, &claim, &case, 400, &mut report).unwrap();
+    assert!(
+        report
+            .tally(Property::ReachingTime)
+            .is_none_or(|t| t.evaluations == 0),
+        "{report}"
+    );
+    assert!(min_slack(&report, Property::ReachingCondition) > 0.0);
+}

@@ -770,3 +770,200 @@ fn the_claimed_error_starts_from_the_initial_estimate() {
             > 0
     );
 }
+
+// ---------------------------------------------------------------------------------
+// The convergence checks' tolerances, envelopes and settling times by hand, on an
+// observer whose estimate is a script F̂(t) (its state, constant, only sets ‖z‖∞).
+// ---------------------------------------------------------------------------------
+
+#[derive(Clone, Copy)]
+struct Scripted {
+    z: f64,
+    script: fn(f64) -> Vector2<f64>,
+}
+
+impl Observer<f64, 2> for Scripted {
+    type State = Vector2<f64>;
+    fn initial_state(&self, _: &Context<f64, 2>) -> Vector2<f64> {
+        Vector2::repeat(self.z)
+    }
+    fn estimate(&self, _: &Vector2<f64>, ctx: &Context<f64, 2>) -> Vector2<f64> {
+        (self.script)(ctx.t)
+    }
+    fn state_rate(
+        &self,
+        _: &Vector2<f64>,
+        _: &Context<f64, 2>,
+        _: &AppliedControl<f64, 2>,
+    ) -> Vector2<f64> {
+        Vector2::zeros()
+    }
+}
+
+/// F = (1, −0.5 + A sin 2t) with A = (0, `a1`), from rest, told a = (sin 0.5t, 2 sin 0.25t).
+fn scripted_case(a1: f64) -> slidemode::verify::ObserverCase<2> {
+    slidemode::verify::ObserverCase {
+        offset: Vector2::new(1.0, -0.5),
+        amplitude: Vector2::new(0.0, a1),
+        omega: Vector2::new(2.0, 2.0),
+        phase: Vector2::zeros(),
+        initial: slidemode::state::JointState::new(Vector2::zeros(), Vector2::zeros()),
+        nominal_amplitude: Vector2::new(1.0, 2.0),
+        nominal_omega: Vector2::new(0.5, 0.25),
+    }
+}
+
+fn check_scripted(
+    observer: Scripted,
+    claim: ConvergenceClaim<2>,
+    case: &slidemode::verify::ObserverCase<2>,
+) -> (Result<(), slidemode::verify::Counterexample>, Report) {
+    let mut report = Report::default();
+    let result = slidemode::verify::check_convergence_case(
+        &Claims(observer, claim),
+        &ConvergenceCheckConfig::default(),
+        case,
+        &mut report,
+    );
+    (result, report)
+}
+
+/// m = 0 claims F̂ = 0. A script F̂ = (d·t, 0) misses it by d·t, allowed
+/// 1e-7·(1 + ‖z‖∞ + |Fᵢ| + |F̃ᵢ(0)|) = 1e-7·(1 + 4 + 1 + 1) = 7e-7 on joint 0 at every
+/// step of h = 0.01/max(1, ω, ν) = 0.005 s over T = 5 s: d = 3.5e-7/5 leaves the slack
+/// 3.5e-7 at the last step; d = 2.8e-7 is refuted once d·t > 7e-7, at t ≈ 2.5 s.
+#[test]
+fn the_linear_claims_tolerance_and_slack_by_hand() {
+    let claim = ConvergenceClaim::Linear {
+        order: 0,
+        coefficients: SMatrix::zeros(),
+        envelope: None,
+        saturation: None,
+    };
+    let case = scripted_case(0.0);
+    let drifting = |script| Scripted { z: 4.0, script };
+    let (result, report) = check_scripted(
+        drifting(|t| Vector2::new(3.5e-7 / 5.0 * t, 0.0)),
+        claim,
+        &case,
+    );
+    result.unwrap();
+    let tally = report.tally(Property::ObserverLinearErrorDynamics).unwrap();
+    assert_eq!(tally.evaluations, 2 * 1000);
+    let t_last = 1000.0 * 0.005;
+    let expected = 7e-7 - 3.5e-7 / 5.0 * t_last;
+    assert!((tally.min_slack - expected).abs() < 1e-18, "{tally:?}");
+    let (result, _) = check_scripted(drifting(|t| Vector2::new(2.8e-7 * t, 0.0)), claim, &case);
+    let c = result.unwrap_err();
+    assert_eq!(c.property, Property::ObserverLinearErrorDynamics, "{c}");
+    assert!((c.bound - 7e-7).abs() < 1e-21, "{c}");
+    let Some(&slidemode::verify::Value::Scalar(t)) = c.input("t") else {
+        panic!("no t: {c}");
+    };
+    assert!((2.5..2.5 + 0.005 + 1e-12).contains(&t), "{c}");
+    assert!((c.measured.1 - 2.8e-7 * t).abs() < 1e-21, "{c}");
+}
+
+/// A constant F and a script F̂ = F − F̃(0)e^{−10t} with F̃(0) = (0.5, −1): the m = 1 claim
+/// c = 10 holds, and its envelope |F̃(0)|e^{−λt}Σ_{k<μ}(λt)^k/k! with λ = 10: μ = 2 leaves
+/// the slack |F̃ᵢ(0)|·λt·e^{−λt} + tol, smallest on joint 0 at the first step
+/// (h = 0.01/10): 0.5·0.01·e^{−0.01} + 2.5e-7 (tol = 1e-7·(1 + |F| + |F̃(0)|)); μ = 1 is met
+/// with the slack tol alone; λ = 10.1 is refuted at the first step.
+#[test]
+fn the_exponential_envelope_and_its_slack_by_hand() {
+    let case = scripted_case(0.0);
+    let script = |t: f64| Vector2::new(1.0, -0.5) - Vector2::new(0.5, -1.0) * (-10.0 * t).exp();
+    let observer = Scripted { z: 0.0, script };
+    let claim = |lambda: f64, mu: usize| ConvergenceClaim::Linear {
+        order: 1,
+        coefficients: SMatrix::from_fn(|_, k| if k == 0 { 10.0 } else { 0.0 }),
+        envelope: Some((Vector2::repeat(lambda), mu)),
+        saturation: None,
+    };
+    let (result, report) = check_scripted(observer, claim(10.0, 2), &case);
+    result.unwrap();
+    let tally = report.tally(Property::ObserverExponentialEnvelope).unwrap();
+    let expected = 0.5 * 0.01 * (-0.01f64).exp() + 2.5e-7;
+    assert!((tally.min_slack - expected).abs() < 1e-12, "{tally:?}");
+    let (result, report) = check_scripted(observer, claim(10.0, 1), &case);
+    result.unwrap();
+    let tally = report.tally(Property::ObserverExponentialEnvelope).unwrap();
+    assert!((tally.min_slack - 2.5e-7).abs() < 1e-15, "{tally:?}");
+    let (result, _) = check_scripted(observer, claim(10.1, 1), &case);
+    let c = result.unwrap_err();
+    assert_eq!(c.property, Property::ObserverExponentialEnvelope, "{c}");
+    assert_eq!(c.input("t"), Some(&0.001.into()), "{c}");
+    assert!(
+        (c.bound - 0.5 * (-10.1f64 * 0.001).exp()).abs() < 1e-15,
+        "{c}"
+    );
+    assert!((c.measured.1 - 0.5 * (-0.01f64).exp()).abs() < 1e-15, "{c}");
+}
+
+/// A script exact from t = tsᵢ (F̂ = 0 before): the finite-time claim holds iff every
+/// claimed Tᵢ ≥ tsᵢ. n = 1: Tᵢ = T̄ᵢ|F̃ᵢ(0)|/Lᵢ = (0.5, 0.125) at L = (2, 4) (F̃(0) = F(0) =
+/// (1, −0.5)), with the slack of the band 4·Lᵢ·h + 1e-9(1 + |Fᵢ|) (h = 1e-4) after it:
+/// 8e-4 + 2e-9 on joint 0. n = 2: Tᵢ = T̄ᵢ·max(√(|F̃ᵢ(0)|/Lᵢ), |Ḟᵢ(0)|/Lᵢ) =
+/// (√(1/2), max(0.25, 3.8/8)) at L = (2, 8) (Ḟ(0) = (0, 1.9·2)), band 4·Lᵢ·h² + …
+/// An overclaim (T̄ below tsᵢ/‖σ(0)‖) is refuted on that joint with the claimed T.
+#[test]
+fn the_finite_time_settling_and_band_by_hand() {
+    let case = scripted_case(1.9);
+    let claim = |order: usize, l: [f64; 2], settling: [f64; 2]| ConvergenceClaim::FiniteTime {
+        order,
+        lipschitz: Vector2::from(l),
+        settling: Vector2::from(settling),
+    };
+    // F, and the two scripts exact from ts = (0.49, 0.12) (n = 1) and (0.70, 0.47) (n = 2).
+    fn truth(t: f64) -> Vector2<f64> {
+        Vector2::new(1.0, -0.5 + 1.9 * (2.0 * t).sin())
+    }
+    fn exact_from(t: f64, ts: [f64; 2]) -> Vector2<f64> {
+        Vector2::from_fn(|i, _| if t >= ts[i] { truth(t)[i] } else { 0.0 })
+    }
+    fn first(t: f64) -> Vector2<f64> {
+        exact_from(t, [0.49, 0.12])
+    }
+    fn second(t: f64) -> Vector2<f64> {
+        exact_from(t, [0.70, 0.47])
+    }
+    let n1 = Scripted {
+        z: 0.0,
+        script: first,
+    };
+    let (result, report) = check_scripted(n1, claim(1, [2.0, 4.0], [1.0, 1.0]), &case);
+    result.unwrap();
+    let tally = report.tally(Property::ObserverFiniteTimeExactness).unwrap();
+    assert!(
+        (tally.min_slack - (4.0 * 2.0 * 1e-4 + 2e-9)).abs() < 1e-18,
+        "{tally:?}"
+    );
+    let (result, _) = check_scripted(n1, claim(1, [2.0, 4.0], [0.9, 1.0]), &case);
+    let c = result.unwrap_err();
+    assert_eq!(c.property, Property::ObserverFiniteTimeExactness, "{c}");
+    assert_eq!(c.input("joint"), Some(&0.0.into()), "{c}");
+    assert_eq!(
+        c.input("T"),
+        Some(&Vector2::new(0.9 * 0.5, 0.125).into()),
+        "{c}"
+    );
+    assert_eq!(c.measured.1, 1.0);
+    assert!((c.bound - (4.0 * 2.0 * 1e-4 + 2e-9)).abs() < 1e-18, "{c}");
+
+    let n2 = Scripted {
+        z: 0.0,
+        script: second,
+    };
+    let (result, report) = check_scripted(n2, claim(2, [2.0, 8.0], [1.0, 1.0]), &case);
+    result.unwrap();
+    let tally = report.tally(Property::ObserverFiniteTimeExactness).unwrap();
+    assert!(
+        (tally.min_slack - (4.0 * 2.0 * 1e-8 + 2e-9)).abs() < 1e-18,
+        "{tally:?}"
+    );
+    let (result, _) = check_scripted(n2, claim(2, [2.0, 8.0], [1.0, 0.98]), &case);
+    let c = result.unwrap_err();
+    assert_eq!(c.input("joint"), Some(&1.0.into()), "{c}");
+    let t_claim = Vector2::new(0.5f64.sqrt(), 0.98 * (1.9 * 2.0 / 8.0));
+    assert_eq!(c.input("T"), Some(&t_claim.into()), "{c}");
+}

@@ -105,3 +105,31 @@ fn the_interval_slack_and_tolerance_by_hand() {
     assert_eq!(c.measured.1, 3.0);
     assert_eq!(c.input("joint"), Some(&0.0.into()));
 }
+
+/// The case's factor scales the article's disturbance: the unprojected K̂, which integrates
+/// |s|, first passes K_max = 4 sooner under a stronger one. Measured (τ_max = 10⁴ N·m, never
+/// reached): at t = 0.202 s with d × 0.5 and 0.191 s with d × 1.5; the counterexample names
+/// the factor.
+#[test]
+fn a_stronger_disturbance_winds_the_gain_up_sooner() {
+    let first_exit = |factor: f64| {
+        let cfg = SaturatedGainCheckConfig {
+            cases: 1,
+            saturation: (1e4, 1e4),
+            disturbance: (factor, factor),
+            ..SaturatedGainCheckConfig::default()
+        };
+        let err = check_saturated_gain(&dead_zone(), (0.0, 4.0), &cfg).unwrap_err();
+        let c = err.counterexample().expect("a counterexample").clone();
+        assert_eq!(c.input("disturbance factor"), Some(&factor.into()), "{c}");
+        let Some(&Value::Scalar(t)) = c.input("t (s)") else {
+            panic!("t missing: {c}");
+        };
+        t
+    };
+    let (weak, strong) = (first_exit(0.5), first_exit(1.5));
+    assert!(
+        strong + 0.005 < weak,
+        "d × 1.5 at {strong} s, d × 0.5 at {weak} s"
+    );
+}

@@ -594,3 +594,198 @@ fn the_surface_cases_span_their_ranges() {
     let a = config.acceleration;
     spans("ë1", joints(&cases, |c| c.acceleration), -a, a);
 }
+
+/// Every surface with a finite-time claim, claiming 0.99× its origin time, is rejected:
+/// e1 has not reached the surface's own band by then (the band is part of the claim).
+#[test]
+fn every_finite_time_claim_made_early_is_rejected() {
+    for (name, inner) in surfaces() {
+        if matches!(name, "linear" | "integral") {
+            continue;
+        }
+        let early = Claim {
+            inner,
+            time_factor: 0.99,
+            velocity_factor: 1.0,
+        };
+        let err = check_surface(&early, &config()).unwrap_err();
+        let cx = err.counterexample().expect("a counterexample");
+        assert_eq!(cx.property, Property::SurfaceOriginTime, "{name}: {cx}");
+    }
+}
+
+// ---------------------------------------------------------------------------------
+// The origin-time check by hand: s = e2 + V·sgn(e1), so on s = 0 e1 moves at the constant
+// speed V towards 0 (RK4 is exact: e1(nh) = e1(0) − V·n·h), with a band b and a claimed
+// time T; `steps` RK4 steps of h = T/steps up to T(1 + 1e-3) + h.
+// ---------------------------------------------------------------------------------
+
+struct ConstantSpeed {
+    speed: f64,
+    band: f64,
+    claim: f64,
+}
+
+impl SlidingSurface<f64, 1> for ConstantSpeed {
+    type State = ();
+    fn evaluate(&self, _: &(), ctx: &Context<f64, 1>) -> SurfaceValue<f64, 1> {
+        let e1 = ctx.error.e1[0];
+        SurfaceValue {
+            s: nalgebra::SVector::from([ctx.error.e2[0] + self.speed * e1.signum()]),
+            gamma: nalgebra::SVector::from([1.0]),
+            psi: nalgebra::SVector::zeros(),
+            psi_over_gamma: nalgebra::SVector::zeros(),
+        }
+    }
+}
+
+impl SurfaceGuarantee<1> for ConstantSpeed {
+    fn sliding_velocity(&self, _: usize, e1: f64, _: f64) -> f64 {
+        -self.speed * e1.signum()
+    }
+    fn arrival_band(&self, _: usize) -> f64 {
+        self.band
+    }
+    fn origin_time(&self, _: usize, _: f64) -> Option<f64> {
+        Some(self.claim)
+    }
+}
+
+/// `check_surface_case` of `surface` from e1(0) = `e1` with `steps` steps.
+fn check_origin_from(
+    surface: &ConstantSpeed,
+    e1: f64,
+    steps: u32,
+) -> (
+    Result<(), slidemode::verify::Counterexample>,
+    slidemode::verify::Report,
+) {
+    let mut case = hand_case();
+    case.e1[0] = e1;
+    let config = SurfaceCheckConfig { steps, ..config() };
+    let mut report = slidemode::verify::Report::default();
+    let result = slidemode::verify::check_surface_case(surface, &config, &case, &mut report);
+    (result, report)
+}
+
+/// A surface that does not move (V = 0) has arrived only if it starts within
+/// b + 1e-8·|e1(0)| + 1e-14: 5e-15 inside that passes (by the 1e-14 alone: 1e-8·|e1(0)|
+/// would not do), 1e-14 outside fails with that bound.
+#[test]
+fn the_band_and_its_tolerance_by_hand() {
+    let band = 0.5;
+    let still = ConstantSpeed {
+        speed: 0.0,
+        band,
+        claim: 1.0,
+    };
+    let tol = |e0: f64| 1e-8 * e0 + 1e-14;
+    let inside = band + 5.000005e-9;
+    assert!(inside - band > 1e-8 * inside - 1e-14 && inside - band < tol(inside));
+    let (result, report) = check_origin_from(&still, inside, 100);
+    result.unwrap();
+    // Arrived at t = 0: the slack is T(1 + 1e-3) − 0.
+    let slack = report.tally(Property::SurfaceOriginTime).unwrap().min_slack;
+    assert_eq!(slack, 1.0 + 1e-3);
+    let outside = band + tol(band) + 1e-14;
+    let (result, report) = check_origin_from(&still, outside, 100);
+    let c = result.unwrap_err();
+    assert_eq!(c.property, Property::SurfaceOriginTime, "{c}");
+    assert_eq!(c.measured.1, outside);
+    assert_eq!(c.bound, band + tol(outside));
+    assert_eq!(c.input("band"), Some(&band.into()));
+    // A failed claim records slack −1.
+    let slack = report.tally(Property::SurfaceOriginTime).unwrap().min_slack;
+    assert_eq!(slack, -1.0);
+}
+
+/// The two-step rule: e1 counts as arrived once |e1| − b ≤ 2h|v|. From e1(0) = 0.5 at
+/// V = 2 towards b = 0.2 (the band at t = 0.15), T = 0.1475 and 100 steps of h = 0.001475:
+/// after step 100 (t = 0.1475), |e1| − b = 0.3 − 200h = 0.005 ≤ 4h = 0.0059, after step 99
+/// 0.00795 is not; so it passes with slack T(1 + 1e-3) − 100h. Neither the band itself
+/// (|e1| ≤ b is first reached at step 102, after T(1 + 1e-3) + h) nor a rule of 2h/|v| or
+/// |e1| + b would pass it. T = 0.14 fails at t_end = 101h, the first step end past
+/// 0.14·1.001, with |e1| − b = 0.0172 > 4h.
+#[test]
+fn the_two_step_arrival_rule_by_hand() {
+    let surface = |claim: f64| ConstantSpeed {
+        speed: 2.0,
+        band: 0.2,
+        claim,
+    };
+    let (result, report) = check_origin_from(&surface(0.1475), 0.5, 100);
+    result.unwrap();
+    let h = 0.1475 / 100.0;
+    let t = (0..100).fold(0.0, |t: f64, _| t + h);
+    let slack = report.tally(Property::SurfaceOriginTime).unwrap().min_slack;
+    assert!(
+        (slack - (0.1475 * (1.0 + 1e-3) - t)).abs() < 1e-15,
+        "{slack}"
+    );
+    let (result, _) = check_origin_from(&surface(0.14), 0.5, 100);
+    let c = result.unwrap_err();
+    assert_eq!(c.property, Property::SurfaceOriginTime, "{c}");
+    let t_end = (0..101).fold(0.0, |t: f64, _| t + 0.14 / 100.0);
+    assert_eq!(c.input("t_end = T(1 + 1e-3) + h"), Some(&t_end.into()));
+    assert!((c.measured.1 - (0.5 - 2.0 * t_end)).abs() < 1e-12, "{c}");
+}
+
+/// The claim is checked for either sign of e1(0): from −0.5 at unit speed, T = 0.5 passes
+/// and T = 0.25 fails. An infinite claimed time is no claim of a finite time: from outside
+/// the band it fails at once (no step is taken).
+#[test]
+fn origin_claims_from_below_and_infinite_claims() {
+    let unit = |claim: f64| ConstantSpeed {
+        speed: 1.0,
+        band: 0.0,
+        claim,
+    };
+    check_origin_from(&unit(0.5), -0.5, 1000).0.unwrap();
+    let c = check_origin_from(&unit(0.25), -0.5, 1000).0.unwrap_err();
+    assert_eq!(c.property, Property::SurfaceOriginTime, "{c}");
+    assert!((c.measured.1 - 0.25).abs() < 1e-3, "{c}");
+    let c = check_origin_from(&unit(f64::INFINITY), 0.5, 1000)
+        .0
+        .unwrap_err();
+    assert_eq!(c.property, Property::SurfaceOriginTime, "{c}");
+    assert_eq!(c.measured.1, 0.5);
+    assert_eq!(c.input("t_end = T(1 + 1e-3) + h"), Some(&0.0.into()));
+}
+
+/// The decay envelope's slack, by hand: s = e2 + e1 slides as e1(0)e^{−t}; claimed as
+/// twice that, the smallest slack 2E(1 + 1e-8) + 1e-14 − |e1| is at the horizon (5 s):
+/// e1(0)e^{−5}(1 + 2e-8) + 1e-14 (RK4 at h = 2.5e-4 is exact to 1e-16 here).
+#[test]
+fn the_decay_envelope_slack_by_hand() {
+    struct Loose(LinearSurface<f64, 1>);
+    impl SlidingSurface<f64, 1> for Loose {
+        type State = ();
+        fn evaluate(&self, s: &(), ctx: &Context<f64, 1>) -> SurfaceValue<f64, 1> {
+            self.0.evaluate(s, ctx)
+        }
+    }
+    impl SurfaceGuarantee<1> for Loose {
+        fn sliding_velocity(&self, _: usize, e1: f64, _: f64) -> f64 {
+            -e1
+        }
+        fn origin_time(&self, _: usize, _: f64) -> Option<f64> {
+            None
+        }
+        fn decay_envelope(&self, _: usize, e1_0: f64, t: f64) -> Option<f64> {
+            Some(2.0 * e1_0.abs() * (-t).exp())
+        }
+    }
+    let surface = Loose(LinearSurface::uniform(1.0).unwrap());
+    let mut case = hand_case();
+    case.e1[0] = 0.5;
+    let mut report = slidemode::verify::Report::default();
+    slidemode::verify::check_surface_case(&surface, &config(), &case, &mut report).unwrap();
+    let decay = report.tally(Property::SurfaceDecay).unwrap();
+    assert_eq!(decay.evaluations, u64::from(config().steps));
+    let expected = 0.5 * (-5.0f64).exp() * (1.0 + 2e-8) + 1e-14;
+    assert!(
+        (decay.min_slack - expected).abs() < 1e-15,
+        "{} vs {expected}",
+        decay.min_slack
+    );
+}
