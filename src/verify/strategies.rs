@@ -325,4 +325,31 @@ mod tests {
             0.3,
         );
     }
+
+    /// Each physical constant of the arm has its own factor in [1 − r, 1 + r] (both ends
+    /// approached), the six factors differ within a draw, and g is kept.
+    #[test]
+    fn arm_parameters_are_scaled_one_by_one() {
+        let nominal = TwoLinkParams::<f64>::paper();
+        let draws = draws(two_link_params(nominal, 0.2), 600);
+        type Field = fn(&TwoLinkParams<f64>) -> f64;
+        let fields: [(&str, Field); 6] = [
+            ("m1", |p| p.m1),
+            ("m2", |p| p.m2),
+            ("r1", |p| p.r1),
+            ("r2", |p| p.r2),
+            ("j1", |p| p.j1),
+            ("j2", |p| p.j2),
+        ];
+        for (name, field) in fields {
+            let ratios: std::vec::Vec<f64> =
+                draws.iter().map(|p| field(p) / field(&nominal)).collect();
+            spans(name, &ratios, 0.8 * (1.0 - 1e-12), 1.2 * (1.0 + 1e-12));
+        }
+        for p in &draws {
+            assert_eq!(p.g, nominal.g);
+            let ratios = fields.map(|(_, field)| field(p) / field(&nominal));
+            assert!(ratios.iter().any(|&r| r != ratios[0]), "{ratios:?}");
+        }
+    }
 }
