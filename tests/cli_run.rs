@@ -356,3 +356,76 @@ fn the_csv_interval_defaults_to_a_millisecond() {
     // 5 s at 1 ms: 5001 rows and the header.
     assert_eq!(csv.lines().count(), 5002);
 }
+
+/// The small sweep scenario with its `[plant]` and `[reference]` tables replaced, run; its
+/// CSV as rows of numbers, and the column index of each header name.
+fn run_small_with(name: &str, plant: &str, reference: &str) -> (Vec<Vec<f64>>, Vec<String>) {
+    let dir = scratch(name);
+    let text = std::fs::read_to_string(repo("scenarios/sweep_small.toml")).expect("read");
+    let (start, end) = (
+        text.find("[plant]").unwrap(),
+        text.find("[controller]").unwrap(),
+    );
+    let f = dir.join("x.toml");
+    let scenario = format!(
+        "{}{plant}\n\n{reference}\n\n{}",
+        &text[..start],
+        &text[end..]
+    );
+    std::fs::write(&f, scenario).expect("write");
+    let out = dir.join("out");
+    ok(bin().arg("run").arg(&f).arg("--out").arg(&out));
+    let csv = std::fs::read_to_string(out.join("timeseries.csv")).expect("csv");
+    let mut lines = csv.lines();
+    let header = lines.next().unwrap().split(',').map(String::from).collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    (rows, header)
+}
+
+/// Quintic via-points as documented: q_d holds the first point before the first time and
+/// the last after the last, and between points k and k + 1 it is
+/// p_k + (p_{k+1} − p_k)·(10r³ − 15r⁴ + 6r⁵), r = (t − t_k)/(t_{k+1} − t_k): e.g. halfway
+/// through a segment, its midpoint. With the exact model, no disturbance and q(0) = q_d(0),
+/// the arm follows it to rounding (|e| < 1e-9 rad; 2.2e-13 measured): its q̇_d and q̈_d
+/// are those of the same curve.
+#[test]
+fn the_quintic_reference_by_hand() {
+    let plant = "[plant]\nuncertainty = 0.0\nq0 = [0.2, -0.1]";
+    let reference = "[reference]\nkind = \"quintic\"\ntimes = [0.5, 2.0, 3.5]\n\
+                     points = [[0.2, -0.1], [1.0, 0.5], [0.4, 0.9]]";
+    let (rows, header) = run_small_with("quintic", plant, reference);
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let (qd1, e1) = (col("q_d1"), col("e1"));
+    let (times, points) = (
+        [0.5, 2.0, 3.5],
+        [
+            Vector2::new(0.2, -0.1),
+            Vector2::new(1.0, 0.5),
+            Vector2::new(0.4, 0.9),
+        ],
+    );
+    let quintic = |t: f64| {
+        if t <= times[0] {
+            return points[0];
+        }
+        if t >= times[2] {
+            return points[2];
+        }
+        let k = if t < times[1] { 0 } else { 1 };
+        let r = (t - times[k]) / (times[k + 1] - times[k]);
+        points[k] + (points[k + 1] - points[k]) * (r.powi(3) * (10.0 - 15.0 * r + 6.0 * r * r))
+    };
+    assert_eq!(rows.len(), 501);
+    let mut max_e = 0.0f64;
+    for r in &rows {
+        let (t, got) = (r[0], Vector2::new(r[qd1], r[qd1 + 1]));
+        assert!((got - quintic(t)).norm() < 1e-12, "t = {t}: q_d = {got:?}");
+        max_e = max_e.max(r[e1].abs()).max(r[e1 + 1].abs());
+    }
+    // Halfway through the first segment (t = 1.25 s): the midpoint.
+    let mid = rows.iter().find(|r| r[0] == 1.25).expect("a row at 1.25 s");
+    assert!((mid[qd1] - 0.6).abs() < 1e-12 && (mid[qd1 + 1] - 0.2).abs() < 1e-12);
+    assert!(max_e < 1e-9, "max |e| = {max_e}");
+}
