@@ -104,6 +104,21 @@ fn a_sample_count_off_the_grid_is_noted() {
     );
 }
 
+/// Without a terminal the sweep reports progress on stderr: every 5 s, and once when the
+/// last sample is done, with the samples done and failed (ETA 0 by then).
+#[test]
+fn the_progress_report_ends_with_every_sample_done() {
+    let d = scratch("progress");
+    let o = ok(&mut sweep_n(&d.join("out"), "2"));
+    let err = String::from_utf8_lossy(&o.stderr);
+    let last = err
+        .lines()
+        .rfind(|l| l.starts_with("sweep: ") && l.contains(" ETA "))
+        .unwrap_or_else(|| panic!("no progress line in {err}"));
+    assert!(last.starts_with("sweep: 2/2 samples, 0 failed, "), "{last}");
+    assert!(last.ends_with(" s elapsed, ETA 0.0 s"), "{last}");
+}
+
 #[test]
 fn three_shards_in_separate_processes_equal_the_unsharded_sweep() {
     let d = scratch("shards");
