@@ -1008,3 +1008,26 @@ fn a_target_band_of_zero_is_not_simulated() {
     );
     assert!(min_slack(&report, Property::ReachingCondition) > 0.0);
 }
+
+/// The reaching run's step is at most bound/`steps` (and moves |s| by at most 0.5 %): with
+/// `steps` = 4000 and a claim of 1 s, ṡ = −s from 2 reaches ε = 0.6 + 0.5·(2 − 0.6) = 1.3
+/// at t* = ln(2/1.3) ≈ 0.4308 s with t_before within 2.5e-4 s of it (the 0.5 % rule alone
+/// steps by 5e-3 s, and would stop at 0.430 s, 7.8e-4 s before).
+#[test]
+fn the_reaching_run_steps_at_most_bound_over_steps() {
+    let law = Proportional(1.0);
+    let case = hand_case(2.0, 1.0, 0.0, 1.0);
+    let claim = ClaimsBand {
+        b: 0.6,
+        t: Some(1.0),
+    };
+    let t_star = (2.0f64 / 1.3).ln();
+    let mut report = slidemode::verify::Report::default();
+    check_reaching_case(&law, &claim, &case, 4000, &mut report).unwrap();
+    let slack = min_slack(&report, Property::ReachingTime);
+    assert!(
+        slack >= 1.0 - t_star && slack <= 1.0 - t_star + 2.5e-4 * (1.0 + 1e-9),
+        "{slack} vs {}",
+        1.0 - t_star
+    );
+}
