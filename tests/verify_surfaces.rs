@@ -789,3 +789,127 @@ fn the_decay_envelope_slack_by_hand() {
         decay.min_slack
     );
 }
+
+// ---------------------------------------------------------------------------------
+// A surface with a state, by hand: s = e2 + c·e1 + ζ with ζ̇ = e1 (c = 2), so on s = 0
+// e2 = v = −c·e1 − ζ, and Γ = 1, ψ = c·e2 + e1. Its claimed ζ̇ on the surface is off by
+// `dw`, its ψ by NaN when `nan_psi`.
+// ---------------------------------------------------------------------------------
+
+struct WithState {
+    dw: f64,
+    nan_psi: bool,
+}
+
+impl SlidingSurface<f64, 1> for WithState {
+    type State = nalgebra::SVector<f64, 1>;
+    fn evaluate(
+        &self,
+        zeta: &nalgebra::SVector<f64, 1>,
+        ctx: &Context<f64, 1>,
+    ) -> SurfaceValue<f64, 1> {
+        let (e1, e2) = (ctx.error.e1[0], ctx.error.e2[0]);
+        let psi = if self.nan_psi {
+            f64::NAN
+        } else {
+            2.0 * e2 + e1
+        };
+        SurfaceValue {
+            s: nalgebra::SVector::from([e2 + 2.0 * e1 + zeta[0]]),
+            gamma: nalgebra::SVector::from([1.0]),
+            psi: nalgebra::SVector::from([psi]),
+            psi_over_gamma: nalgebra::SVector::from([psi]),
+        }
+    }
+    fn state_rate(
+        &self,
+        _: &nalgebra::SVector<f64, 1>,
+        ctx: &Context<f64, 1>,
+    ) -> nalgebra::SVector<f64, 1> {
+        ctx.error.e1
+    }
+}
+
+impl SurfaceGuarantee<1> for WithState {
+    fn sliding_velocity(&self, _: usize, e1: f64, zeta: f64) -> f64 {
+        -2.0 * e1 - zeta
+    }
+    fn sliding_state_rate(&self, _: usize, e1: f64, _: f64) -> f64 {
+        e1 + self.dw
+    }
+    fn origin_time(&self, _: usize, _: f64) -> Option<f64> {
+        None
+    }
+}
+
+/// At e1 = 0.5, ζ = 2: v = −3 solves s = 0 exactly, and the claimed ζ̇ may miss the state
+/// rate by 1e-9·(1 + |e1| + |v| + |ζ|) = 6.5e-9: off by 4e-9 it passes with that slack
+/// less 4e-9 (the smallest of the two records), off by 7e-9 it is refuted.
+#[test]
+fn the_sliding_state_rate_tolerance_by_hand() {
+    let mut case = hand_case();
+    case.zeta[0] = 2.0;
+    let check = |dw: f64| {
+        let mut report = slidemode::verify::Report::default();
+        let result = slidemode::verify::check_surface_case(
+            &WithState { dw, nan_psi: false },
+            &config(),
+            &case,
+            &mut report,
+        );
+        (result, report)
+    };
+    let tol = 1e-9 * (1.0 + 0.5 + 3.0 + 2.0);
+    let (result, report) = check(4e-9);
+    result.unwrap();
+    let slack = report
+        .tally(Property::SurfaceSlidingVelocity)
+        .unwrap()
+        .min_slack;
+    // (The gap carries the rounding of e1 + 4e-9 at 0.5, ~1e-16.)
+    assert!((slack - (tol - 4e-9)).abs() < 1e-16, "{slack}");
+    let c = check(7e-9).0.unwrap_err();
+    assert_eq!(c.property, Property::SurfaceSlidingVelocity, "{c}");
+    assert!((c.measured.1 - 7e-9).abs() < 1e-16, "{c}");
+    assert!((c.bound - tol).abs() < 1e-24, "{c}");
+    assert_eq!(
+        &*c.note,
+        "the claimed ζ̇ on the surface is not the surface's state rate"
+    );
+}
+
+/// Γ ≥ 0 and finite is not enough: a NaN ψ (or Γ⁻¹ψ) is refuted by the rate check.
+#[test]
+fn a_nan_rate_term_is_refuted() {
+    let mut report = slidemode::verify::Report::default();
+    let c = slidemode::verify::check_surface_case(
+        &WithState {
+            dw: 0.0,
+            nan_psi: true,
+        },
+        &config(),
+        &hand_case(),
+        &mut report,
+    )
+    .unwrap_err();
+    assert_eq!(c.property, Property::SurfaceRate, "{c}");
+    assert_eq!(c.measured.1, 1.0, "{c}");
+}
+
+/// The rate check's step is the smallest of 1e-4, 1e-4·|e1|/|e2| and 1e-4·|e2|/|ë1|: at
+/// e1 = 0.5, e2 = 3, ë1 = 40 the last, 7.5e-6 (a ψ off by 1e-3 is refuted with it).
+#[test]
+fn the_rate_step_follows_the_acceleration() {
+    let mut case = hand_case();
+    case.acceleration[0] = 40.0;
+    let surface = Off {
+        inner: LinearSurface::uniform(2.0).unwrap(),
+        dv: 0.0,
+        dpsi: 1e-3,
+    };
+    let mut report = slidemode::verify::Report::default();
+    let c =
+        slidemode::verify::check_surface_case(&surface, &config(), &case, &mut report).unwrap_err();
+    assert_eq!(c.property, Property::SurfaceRate, "{c}");
+    assert_eq!(c.input("h"), Some(&(1e-4 * 3.0 / 40.0).into()), "{c}");
+}
