@@ -502,6 +502,13 @@ fn the_rate_tolerance_by_hand() {
     assert!(
         matches!(c.input("Γᵢë1ᵢ + ψᵢ"), Some(slidemode::verify::Value::Scalar(x)) if (x - (10.0 + 1.2e-4)).abs() < 1e-12)
     );
+    // Just inside the tolerance the central difference's record is the smallest:
+    // dpsi = tol(dpsi) − 5e-9 leaves the slack 5e-9 (to the rounding of the difference).
+    let dpsi = (1e-5 * 11.0 + 8.0 * f64::EPSILON * 5.0 / h - 5e-9) / (1.0 - 1e-5);
+    let (result, report) = check_off(0.0, dpsi);
+    result.unwrap();
+    let slack = report.tally(Property::SurfaceRate).unwrap().min_slack;
+    assert!((slack - 5e-9).abs() < 1e-10, "{slack}");
     // The identity Γ·(Γ⁻¹ψ) = ψ itself holds here (Γ⁻¹ψ moved with ψ): its slack is
     // 1e-9·(1 + |ψ| + |Γ·Γ⁻¹ψ|) = 1.3e-8 for the consistent surface.
     let (result, report) = check_off(0.0, 0.0);
@@ -793,13 +800,24 @@ fn the_decay_envelope_slack_by_hand() {
 // ---------------------------------------------------------------------------------
 // A surface with a state, by hand: s = e2 + c·e1 + ζ with ζ̇ = e1 (c = 2), so on s = 0
 // e2 = v = −c·e1 − ζ, and Γ = 1, ψ = c·e2 + e1. Its claimed ζ̇ on the surface is off by
-// `dw`, its ψ by NaN when `nan_psi`.
+// `dw`, its Γ replaced by `gamma`, its ψ shifted by `dpsi` (NaN: ψ = NaN) and its Γ⁻¹ψ
+// by `dpog` more.
 // ---------------------------------------------------------------------------------
 
+#[derive(Clone, Copy)]
 struct WithState {
     dw: f64,
-    nan_psi: bool,
+    gamma: f64,
+    dpsi: f64,
+    dpog: f64,
 }
+
+const WITH_STATE: WithState = WithState {
+    dw: 0.0,
+    gamma: 1.0,
+    dpsi: 0.0,
+    dpog: 0.0,
+};
 
 impl SlidingSurface<f64, 1> for WithState {
     type State = nalgebra::SVector<f64, 1>;
@@ -809,16 +827,12 @@ impl SlidingSurface<f64, 1> for WithState {
         ctx: &Context<f64, 1>,
     ) -> SurfaceValue<f64, 1> {
         let (e1, e2) = (ctx.error.e1[0], ctx.error.e2[0]);
-        let psi = if self.nan_psi {
-            f64::NAN
-        } else {
-            2.0 * e2 + e1
-        };
+        let psi = 2.0 * e2 + e1 + self.dpsi;
         SurfaceValue {
             s: nalgebra::SVector::from([e2 + 2.0 * e1 + zeta[0]]),
-            gamma: nalgebra::SVector::from([1.0]),
+            gamma: nalgebra::SVector::from([self.gamma]),
             psi: nalgebra::SVector::from([psi]),
-            psi_over_gamma: nalgebra::SVector::from([psi]),
+            psi_over_gamma: nalgebra::SVector::from([psi + self.dpog]),
         }
     }
     fn state_rate(
@@ -852,7 +866,7 @@ fn the_sliding_state_rate_tolerance_by_hand() {
     let check = |dw: f64| {
         let mut report = slidemode::verify::Report::default();
         let result = slidemode::verify::check_surface_case(
-            &WithState { dw, nan_psi: false },
+            &WithState { dw, ..WITH_STATE },
             &config(),
             &case,
             &mut report,
@@ -878,22 +892,38 @@ fn the_sliding_state_rate_tolerance_by_hand() {
     );
 }
 
-/// Γ ≥ 0 and finite is not enough: a NaN ψ (or Γ⁻¹ψ) is refuted by the rate check.
+/// The rate terms must be Γ ≥ 0 with Γ, ψ and Γ⁻¹ψ finite: Γ = −1, Γ = ∞ and a NaN ψ are
+/// each refuted with Γ as the measured value. Γ·(Γ⁻¹ψ) = ψ is allowed 1e-9·(1 + |ψ| +
+/// |ΓΓ⁻¹ψ|): at e1 = 0.5, e2 = 3 (ψ = 6.5) a Γ⁻¹ψ off by 1e-9 leaves the slack
+/// 1e-9·(1 + 6.5 + 6.500000001) − 1e-9, the smallest of the rate records.
 #[test]
-fn a_nan_rate_term_is_refuted() {
-    let mut report = slidemode::verify::Report::default();
-    let c = slidemode::verify::check_surface_case(
-        &WithState {
-            dw: 0.0,
-            nan_psi: true,
-        },
-        &config(),
-        &hand_case(),
-        &mut report,
-    )
-    .unwrap_err();
-    assert_eq!(c.property, Property::SurfaceRate, "{c}");
-    assert_eq!(c.measured.1, 1.0, "{c}");
+fn the_rate_terms_finiteness_and_identity_by_hand() {
+    let check = |surface: WithState| {
+        let mut report = slidemode::verify::Report::default();
+        let result =
+            slidemode::verify::check_surface_case(&surface, &config(), &hand_case(), &mut report);
+        (result, report)
+    };
+    for (gamma, dpsi) in [(-1.0, 0.0), (f64::INFINITY, 0.0), (1.0, f64::NAN)] {
+        let c = check(WithState {
+            gamma,
+            dpsi,
+            ..WITH_STATE
+        })
+        .0
+        .unwrap_err();
+        assert_eq!(c.property, Property::SurfaceRate, "{c}");
+        assert_eq!(c.measured.1, gamma, "{c}");
+    }
+    let (result, report) = check(WithState {
+        dpog: 1e-9,
+        ..WITH_STATE
+    });
+    result.unwrap();
+    let slack = report.tally(Property::SurfaceRate).unwrap().min_slack;
+    let expected = 1e-9 * (1.0 + 6.5 + (6.5 + 1e-9)) - 1e-9;
+    // (Γ⁻¹ψ = 6.5 + 1e-9 carries the rounding of 6.5, ~1e-15.)
+    assert!((slack - expected).abs() < 2e-15, "{slack} vs {expected}");
 }
 
 /// The rate check's step is the smallest of 1e-4, 1e-4·|e1|/|e2| and 1e-4·|e2|/|ë1|: at
