@@ -943,3 +943,62 @@ fn the_rate_step_follows_the_acceleration() {
     assert_eq!(c.property, Property::SurfaceRate, "{c}");
     assert_eq!(c.input("h"), Some(&(1e-4 * 3.0 / 40.0).into()), "{c}");
 }
+
+/// s = e2 + φ(ζ), ζ̇ = 3, with φ(ζ) = ζ below ζ = 2 and 0 from there: on s = 0,
+/// ė1 = −φ(ζ). One RK4 step of h = 1 from (e1, ζ) = (0.5, 0) meets φ at ζ = 0, 1.5, 1.5 and
+/// 3, so e1(1) = 0.5 − (1.5 + 1.5)·2/6 = −0.5: e1 jumped over the origin and then stands
+/// still (φ = 0), so only the sign change shows that it got there.
+struct JumpsOver;
+
+fn jump_phi(zeta: f64) -> f64 {
+    if zeta < 2.0 { zeta } else { 0.0 }
+}
+
+impl SlidingSurface<f64, 1> for JumpsOver {
+    type State = nalgebra::SVector<f64, 1>;
+    fn evaluate(
+        &self,
+        zeta: &nalgebra::SVector<f64, 1>,
+        ctx: &Context<f64, 1>,
+    ) -> SurfaceValue<f64, 1> {
+        let slope = if zeta[0] < 2.0 { 1.0 } else { 0.0 };
+        SurfaceValue {
+            s: nalgebra::SVector::from([ctx.error.e2[0] + jump_phi(zeta[0])]),
+            gamma: nalgebra::SVector::from([1.0]),
+            psi: nalgebra::SVector::from([3.0 * slope]),
+            psi_over_gamma: nalgebra::SVector::from([3.0 * slope]),
+        }
+    }
+    fn state_rate(
+        &self,
+        _: &nalgebra::SVector<f64, 1>,
+        _: &Context<f64, 1>,
+    ) -> nalgebra::SVector<f64, 1> {
+        nalgebra::SVector::from([3.0])
+    }
+}
+
+impl SurfaceGuarantee<1> for JumpsOver {
+    fn sliding_velocity(&self, _: usize, _: f64, zeta: f64) -> f64 {
+        -jump_phi(zeta)
+    }
+    fn sliding_state_rate(&self, _: usize, _: f64, _: f64) -> f64 {
+        3.0
+    }
+    fn origin_time(&self, _: usize, _: f64) -> Option<f64> {
+        Some(1.0)
+    }
+}
+
+#[test]
+fn a_jump_over_the_origin_is_an_arrival() {
+    let mut report = slidemode::verify::Report::default();
+    let config = SurfaceCheckConfig {
+        steps: 1,
+        ..config()
+    };
+    slidemode::verify::check_surface_case(&JumpsOver, &config, &hand_case(), &mut report).unwrap();
+    // Arrived at t = 1 = T: the slack is T(1 + 1e-3) − 1.
+    let slack = report.tally(Property::SurfaceOriginTime).unwrap().min_slack;
+    assert!((slack - 1e-3).abs() < 1e-15, "{slack}");
+}
