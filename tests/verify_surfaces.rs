@@ -1002,3 +1002,45 @@ fn a_jump_over_the_origin_is_an_arrival() {
     let slack = report.tally(Property::SurfaceOriginTime).unwrap().min_slack;
     assert!((slack - 1e-3).abs() < 1e-15, "{slack}");
 }
+
+/// s = e2 + k·e1² (k = 1000): Γ = 1, ψ = 2k·e1·e2 (claimed 0.1 too large, so the rate check
+/// reports its central difference). Along e1(t) = e1 + e2t + ½ë1t², e2(t) = e2 + ë1t the
+/// difference (s(h) − s(−h))/2h is exactly ë1 + 2k·e2·(e1 + ½ë1h²): at e1 = 0.5, e2 = 3,
+/// ë1 = 4 and h = 1e-4/6 it exceeds ṡ = ë1 + 2k·e1·e2 = 3004 by k·e2·ë1·h² ≈ 3.3e-6, which
+/// the reported value shows to 1e-7.
+#[test]
+fn the_central_difference_follows_the_second_order_motion() {
+    struct Curved;
+    impl SlidingSurface<f64, 1> for Curved {
+        type State = ();
+        fn evaluate(&self, _: &(), ctx: &Context<f64, 1>) -> SurfaceValue<f64, 1> {
+            let (e1, e2) = (ctx.error.e1[0], ctx.error.e2[0]);
+            let psi = 2000.0 * e1 * e2 + 0.1;
+            SurfaceValue {
+                s: nalgebra::SVector::from([e2 + 1000.0 * e1 * e1]),
+                gamma: nalgebra::SVector::from([1.0]),
+                psi: nalgebra::SVector::from([psi]),
+                psi_over_gamma: nalgebra::SVector::from([psi]),
+            }
+        }
+    }
+    impl SurfaceGuarantee<1> for Curved {
+        fn sliding_velocity(&self, _: usize, e1: f64, _: f64) -> f64 {
+            -1000.0 * e1 * e1
+        }
+        fn origin_time(&self, _: usize, _: f64) -> Option<f64> {
+            None
+        }
+    }
+    let mut report = slidemode::verify::Report::default();
+    let c = slidemode::verify::check_surface_case(&Curved, &config(), &hand_case(), &mut report)
+        .unwrap_err();
+    assert_eq!(c.property, Property::SurfaceRate, "{c}");
+    let h = 1e-4 * 0.5 / 3.0;
+    let exact = 4.0 + 2000.0 * 3.0 * (0.5 + 0.5 * 4.0 * h * h);
+    let Some(&slidemode::verify::Value::Scalar(measured)) = c.input("Δs/Δt (central difference)")
+    else {
+        panic!("no central difference: {c}");
+    };
+    assert!((measured - exact).abs() < 1e-7, "{measured} vs {exact}");
+}
