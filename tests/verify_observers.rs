@@ -900,12 +900,14 @@ fn the_exponential_envelope_and_its_slack_by_hand() {
     assert!((c.measured.1 - 0.5 * (-0.01f64).exp()).abs() < 1e-15, "{c}");
 }
 
-/// A script exact from t = tsᵢ (F̂ = 0 before): the finite-time claim holds iff every
-/// claimed Tᵢ ≥ tsᵢ. n = 1: Tᵢ = T̄ᵢ|F̃ᵢ(0)|/Lᵢ = (0.5, 0.125) at L = (2, 4) (F̃(0) = F(0) =
-/// (1, −0.5)), with the slack of the band 4·Lᵢ·h + 1e-9(1 + |Fᵢ|) (h = 1e-4) after it:
-/// 8e-4 + 2e-9 on joint 0. n = 2: Tᵢ = T̄ᵢ·max(√(|F̃ᵢ(0)|/Lᵢ), |Ḟᵢ(0)|/Lᵢ) =
-/// (√(1/2), max(0.25, 3.8/8)) at L = (2, 8) (Ḟ(0) = (0, 1.9·2)), band 4·Lᵢ·h² + …
-/// An overclaim (T̄ below tsᵢ/‖σ(0)‖) is refuted on that joint with the claimed T.
+/// A script exact from t = tsᵢ (F̂ = (0.25, 0) before): the finite-time claim holds iff
+/// every claimed Tᵢ ≥ tsᵢ. n = 1, L = (2, 1.9): joint 1's amplitude is clipped to
+/// 1.9·L/(1.9·2) = 0.95 (|Ḟ| ≤ L), and Tᵢ = T̄ᵢ|F̃ᵢ(0)|/Lᵢ = (0.75/2, 0.5/1.9) with
+/// F̃(0) = F(0) − F̂(0) = (1 − 0.25, −0.5); after it, the band 4·Lᵢ·h + 1e-9(1 + |Fᵢ|)
+/// (h = 1e-4), smallest on joint 1 where F crosses 0: 7.6e-4 + 1e-9. n = 2, L = (2, 8)
+/// (no clip: 1.9·2² ≤ 8): Tᵢ = T̄ᵢ·max(√(|F̃ᵢ(0)|/Lᵢ), |Ḟᵢ(0)|/Lᵢ) = (√0.375,
+/// max(0.25, 3.8/8)), band 4·Lᵢ·h² + …, smallest on joint 0: 8.2e-8. An overclaim (T̄
+/// below tsᵢ/‖σ(0)‖) is refuted on that joint with the claimed T.
 #[test]
 fn the_finite_time_settling_and_band_by_hand() {
     let case = scripted_case(1.9);
@@ -914,40 +916,34 @@ fn the_finite_time_settling_and_band_by_hand() {
         lipschitz: Vector2::from(l),
         settling: Vector2::from(settling),
     };
-    // F, and the two scripts exact from ts = (0.49, 0.12) (n = 1) and (0.70, 0.47) (n = 2).
-    fn truth(t: f64) -> Vector2<f64> {
-        Vector2::new(1.0, -0.5 + 1.9 * (2.0 * t).sin())
-    }
-    fn exact_from(t: f64, ts: [f64; 2]) -> Vector2<f64> {
-        Vector2::from_fn(|i, _| if t >= ts[i] { truth(t)[i] } else { 0.0 })
+    // F with joint 1's amplitude `a1`, and the script exact from `ts`.
+    fn exact_from(t: f64, a1: f64, ts: [f64; 2]) -> Vector2<f64> {
+        let f = Vector2::new(1.0, -0.5 + a1 * (2.0 * t).sin());
+        let early = Vector2::new(0.25, 0.0);
+        Vector2::from_fn(|i, _| if t >= ts[i] { f[i] } else { early[i] })
     }
     fn first(t: f64) -> Vector2<f64> {
-        exact_from(t, [0.49, 0.12])
+        exact_from(t, 0.95, [0.37, 0.26])
     }
     fn second(t: f64) -> Vector2<f64> {
-        exact_from(t, [0.70, 0.47])
+        exact_from(t, 1.9, [0.61, 0.47])
     }
     let n1 = Scripted {
         z: 0.0,
         script: first,
     };
-    let (result, report) = check_scripted(n1, claim(1, [2.0, 4.0], [1.0, 1.0]), &case);
+    let (result, report) = check_scripted(n1, claim(1, [2.0, 1.9], [1.0, 1.0]), &case);
     result.unwrap();
     let tally = report.tally(Property::ObserverFiniteTimeExactness).unwrap();
-    assert!(
-        (tally.min_slack - (4.0 * 2.0 * 1e-4 + 2e-9)).abs() < 1e-18,
-        "{tally:?}"
-    );
-    let (result, _) = check_scripted(n1, claim(1, [2.0, 4.0], [0.9, 1.0]), &case);
+    let band1 = 4.0 * 1.9 * 1e-4 + 1e-9;
+    assert!((tally.min_slack - band1).abs() < 1e-12, "{tally:?}");
+    let (result, _) = check_scripted(n1, claim(1, [2.0, 1.9], [0.9, 1.0]), &case);
     let c = result.unwrap_err();
     assert_eq!(c.property, Property::ObserverFiniteTimeExactness, "{c}");
     assert_eq!(c.input("joint"), Some(&0.0.into()), "{c}");
-    assert_eq!(
-        c.input("T"),
-        Some(&Vector2::new(0.9 * 0.5, 0.125).into()),
-        "{c}"
-    );
-    assert_eq!(c.measured.1, 1.0);
+    let t_claim = Vector2::new(0.9 * (0.75 / 2.0), 0.5 / 1.9);
+    assert_eq!(c.input("T"), Some(&t_claim.into()), "{c}");
+    assert_eq!(c.measured.1, 0.75);
     assert!((c.bound - (4.0 * 2.0 * 1e-4 + 2e-9)).abs() < 1e-18, "{c}");
 
     let n2 = Scripted {
@@ -964,6 +960,6 @@ fn the_finite_time_settling_and_band_by_hand() {
     let (result, _) = check_scripted(n2, claim(2, [2.0, 8.0], [1.0, 0.98]), &case);
     let c = result.unwrap_err();
     assert_eq!(c.input("joint"), Some(&1.0.into()), "{c}");
-    let t_claim = Vector2::new(0.5f64.sqrt(), 0.98 * (1.9 * 2.0 / 8.0));
+    let t_claim = Vector2::new(0.375f64.sqrt(), 0.98 * (1.9 * 2.0 / 8.0));
     assert_eq!(c.input("T"), Some(&t_claim.into()), "{c}");
 }
