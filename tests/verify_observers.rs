@@ -922,8 +922,9 @@ fn the_finite_time_settling_and_band_by_hand() {
         let early = Vector2::new(0.25, 0.0);
         Vector2::from_fn(|i, _| if t >= ts[i] { f[i] } else { early[i] })
     }
+    // n = 1: joint 0 settles 1e-4 off F, inside its band.
     fn first(t: f64) -> Vector2<f64> {
-        exact_from(t, 0.95, [0.37, 0.26])
+        exact_from(t, 0.95, [0.37, 0.26]) + Vector2::new(if t >= 0.37 { 1e-4 } else { 0.0 }, 0.0)
     }
     fn second(t: f64) -> Vector2<f64> {
         exact_from(t, 1.9, [0.61, 0.47])
@@ -935,8 +936,20 @@ fn the_finite_time_settling_and_band_by_hand() {
     let (result, report) = check_scripted(n1, claim(1, [2.0, 1.9], [1.0, 1.0]), &case);
     result.unwrap();
     let tally = report.tally(Property::ObserverFiniteTimeExactness).unwrap();
-    let band1 = 4.0 * 1.9 * 1e-4 + 1e-9;
-    assert!((tally.min_slack - band1).abs() < 1e-12, "{tally:?}");
+    // Joint 0's band less its 1e-4 offset is the smallest slack (joint 1's is 7.6e-4 + 1e-9).
+    let slack0 = 4.0 * 2.0 * 1e-4 + 2e-9 - 1e-4;
+    assert!((tally.min_slack - slack0).abs() < 1e-15, "{tally:?}");
+    // Every step of h up to T = max Tᵢ + horizon = 5.375 s, each joint from its Tᵢ on.
+    let h = 1e-4;
+    let steps = (5.375f64 / h).ceil();
+    let evaluations: f64 = [0.375, 0.5 / 1.9]
+        .iter()
+        .map(|t| steps - (t / h).ceil() + 1.0)
+        .sum();
+    assert!(
+        (tally.evaluations as f64 - evaluations).abs() <= 2.0,
+        "{tally:?} vs {evaluations}"
+    );
     let (result, _) = check_scripted(n1, claim(1, [2.0, 1.9], [0.9, 1.0]), &case);
     let c = result.unwrap_err();
     assert_eq!(c.property, Property::ObserverFiniteTimeExactness, "{c}");
@@ -945,6 +958,26 @@ fn the_finite_time_settling_and_band_by_hand() {
     assert_eq!(c.input("T"), Some(&t_claim.into()), "{c}");
     assert_eq!(c.measured.1, 0.75);
     assert!((c.bound - (4.0 * 2.0 * 1e-4 + 2e-9)).abs() < 1e-18, "{c}");
+    // The band applies from T itself: a script whose joint 0 is still 0.5 off at
+    // t = T = 0.5/1 (step 5000 of h, exactly 0.5; joint 1 exact throughout) is refuted there.
+    fn late(t: f64) -> Vector2<f64> {
+        Vector2::new(
+            if t > 0.5 { 1.0 } else { 0.5 },
+            -0.5 + 0.95 * (2.0 * t).sin(),
+        )
+    }
+    let c = check_scripted(
+        Scripted {
+            z: 0.0,
+            script: late,
+        },
+        claim(1, [1.0, 1.9], [1.0, 1.0]),
+        &case,
+    )
+    .0
+    .unwrap_err();
+    assert_eq!(c.input("t"), Some(&0.5.into()), "{c}");
+    assert_eq!(c.measured.1, 0.5, "{c}");
 
     let n2 = Scripted {
         z: 0.0,
