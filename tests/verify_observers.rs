@@ -266,7 +266,9 @@ fn chen_lyapunov_identity_holds_along_the_papers_arm() {
         let r = check_chen_convergence(&ndo, &paper_arm(), &ChenCheckConfig::default())
             .unwrap_or_else(|e| panic!("{e}"));
         println!("{r}");
-        evaluated(&r, Property::ChenLyapunovDecrease);
+        // Every step of h = 1 ms over the 2 s horizon, on every case.
+        let tally = r.tally(Property::ChenLyapunovDecrease).unwrap();
+        assert_eq!(tally.evaluations, u64::from(r.cases) * 2000, "{tally:?}");
     }
 }
 
