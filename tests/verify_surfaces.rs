@@ -417,6 +417,23 @@ fn hand_case() -> slidemode::verify::SurfaceCase<1> {
     }
 }
 
+/// A case's verdict and the report it leaves.
+type Checked = (
+    Result<(), slidemode::verify::Counterexample>,
+    slidemode::verify::Report,
+);
+
+/// `check_surface_case` of `surface` on `case`.
+fn check_case<S: SurfaceGuarantee<1>>(
+    surface: &S,
+    config: &SurfaceCheckConfig,
+    case: &slidemode::verify::SurfaceCase<1>,
+) -> Checked {
+    let mut report = slidemode::verify::Report::default();
+    let result = slidemode::verify::check_surface_case(surface, config, case, &mut report);
+    (result, report)
+}
+
 struct Off {
     inner: LinearSurface<f64, 1>,
     dv: f64,
@@ -442,22 +459,13 @@ impl SurfaceGuarantee<1> for Off {
     }
 }
 
-fn check_off(
-    dv: f64,
-    dpsi: f64,
-) -> (
-    Result<(), slidemode::verify::Counterexample>,
-    slidemode::verify::Report,
-) {
+fn check_off(dv: f64, dpsi: f64) -> Checked {
     let surface = Off {
         inner: LinearSurface::uniform(2.0).unwrap(),
         dv,
         dpsi,
     };
-    let case = hand_case();
-    let mut report = slidemode::verify::Report::default();
-    let result = slidemode::verify::check_surface_case(&surface, &config(), &case, &mut report);
-    (result, report)
+    check_case(&surface, &config(), &hand_case())
 }
 
 /// On s = 0 the claimed e2 = v = −c·e1 + dv leaves s = dv; allowed 1e-9·(1 + |e1| + |v|).
@@ -547,11 +555,7 @@ impl SurfaceGuarantee<1> for UnitSpeed {
 
 #[test]
 fn an_early_arrival_at_the_origin_is_rejected() {
-    let case = hand_case();
-    let check = |claim: f64| {
-        let mut report = slidemode::verify::Report::default();
-        slidemode::verify::check_surface_case(&UnitSpeed { claim }, &config(), &case, &mut report)
-    };
+    let check = |claim: f64| check_case(&UnitSpeed { claim }, &config(), &hand_case()).0;
     check(1.0).unwrap();
     let c = check(0.5).unwrap_err();
     assert_eq!(c.property, Property::SurfaceOriginTime, "{c}");
@@ -659,20 +663,10 @@ impl SurfaceGuarantee<1> for ConstantSpeed {
 }
 
 /// `check_surface_case` of `surface` from e1(0) = `e1` with `steps` steps.
-fn check_origin_from(
-    surface: &ConstantSpeed,
-    e1: f64,
-    steps: u32,
-) -> (
-    Result<(), slidemode::verify::Counterexample>,
-    slidemode::verify::Report,
-) {
+fn check_origin_from(surface: &ConstantSpeed, e1: f64, steps: u32) -> Checked {
     let mut case = hand_case();
     case.e1[0] = e1;
-    let config = SurfaceCheckConfig { steps, ..config() };
-    let mut report = slidemode::verify::Report::default();
-    let result = slidemode::verify::check_surface_case(surface, &config, &case, &mut report);
-    (result, report)
+    check_case(surface, &SurfaceCheckConfig { steps, ..config() }, &case)
 }
 
 /// A surface that does not move (V = 0) has arrived only if it starts within
@@ -783,10 +777,8 @@ fn the_decay_envelope_slack_by_hand() {
         }
     }
     let surface = Loose(LinearSurface::uniform(1.0).unwrap());
-    let mut case = hand_case();
-    case.e1[0] = 0.5;
-    let mut report = slidemode::verify::Report::default();
-    slidemode::verify::check_surface_case(&surface, &config(), &case, &mut report).unwrap();
+    let (result, report) = check_case(&surface, &config(), &hand_case());
+    result.unwrap();
     let decay = report.tally(Property::SurfaceDecay).unwrap();
     assert_eq!(decay.evaluations, u64::from(config().steps));
     let expected = 0.5 * (-5.0f64).exp() * (1.0 + 2e-8) + 1e-14;
@@ -863,16 +855,7 @@ impl SurfaceGuarantee<1> for WithState {
 fn the_sliding_state_rate_tolerance_by_hand() {
     let mut case = hand_case();
     case.zeta[0] = 2.0;
-    let check = |dw: f64| {
-        let mut report = slidemode::verify::Report::default();
-        let result = slidemode::verify::check_surface_case(
-            &WithState { dw, ..WITH_STATE },
-            &config(),
-            &case,
-            &mut report,
-        );
-        (result, report)
-    };
+    let check = |dw: f64| check_case(&WithState { dw, ..WITH_STATE }, &config(), &case);
     let tol = 1e-9 * (1.0 + 0.5 + 3.0 + 2.0);
     let (result, report) = check(4e-9);
     result.unwrap();
@@ -898,12 +881,7 @@ fn the_sliding_state_rate_tolerance_by_hand() {
 /// 1e-9·(1 + 6.5 + 6.500000001) − 1e-9, the smallest of the rate records.
 #[test]
 fn the_rate_terms_finiteness_and_identity_by_hand() {
-    let check = |surface: WithState| {
-        let mut report = slidemode::verify::Report::default();
-        let result =
-            slidemode::verify::check_surface_case(&surface, &config(), &hand_case(), &mut report);
-        (result, report)
-    };
+    let check = |surface: WithState| check_case(&surface, &config(), &hand_case());
     for (gamma, dpsi) in [(-1.0, 0.0), (f64::INFINITY, 0.0), (1.0, f64::NAN)] {
         let c = check(WithState {
             gamma,
@@ -937,9 +915,7 @@ fn the_rate_step_follows_the_acceleration() {
         dv: 0.0,
         dpsi: 1e-3,
     };
-    let mut report = slidemode::verify::Report::default();
-    let c =
-        slidemode::verify::check_surface_case(&surface, &config(), &case, &mut report).unwrap_err();
+    let c = check_case(&surface, &config(), &case).0.unwrap_err();
     assert_eq!(c.property, Property::SurfaceRate, "{c}");
     assert_eq!(c.input("h"), Some(&(1e-4 * 3.0 / 40.0).into()), "{c}");
 }
@@ -992,12 +968,12 @@ impl SurfaceGuarantee<1> for JumpsOver {
 
 #[test]
 fn a_jump_over_the_origin_is_an_arrival() {
-    let mut report = slidemode::verify::Report::default();
     let config = SurfaceCheckConfig {
         steps: 1,
         ..config()
     };
-    slidemode::verify::check_surface_case(&JumpsOver, &config, &hand_case(), &mut report).unwrap();
+    let (result, report) = check_case(&JumpsOver, &config, &hand_case());
+    result.unwrap();
     // Arrived at t = 1 = T: the slack is T(1 + 1e-3) − 1.
     let slack = report.tally(Property::SurfaceOriginTime).unwrap().min_slack;
     assert!((slack - 1e-3).abs() < 1e-15, "{slack}");
@@ -1032,9 +1008,7 @@ fn the_central_difference_follows_the_second_order_motion() {
             None
         }
     }
-    let mut report = slidemode::verify::Report::default();
-    let c = slidemode::verify::check_surface_case(&Curved, &config(), &hand_case(), &mut report)
-        .unwrap_err();
+    let c = check_case(&Curved, &config(), &hand_case()).0.unwrap_err();
     assert_eq!(c.property, Property::SurfaceRate, "{c}");
     let h = 1e-4 * 0.5 / 3.0;
     let exact = 4.0 + 2000.0 * 3.0 * (0.5 + 0.5 * 4.0 * h * h);
