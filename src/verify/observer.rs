@@ -247,7 +247,7 @@ where
             observer.state_rate(&y.1, &ctx_at(t, &y.0), &applied),
         ))
     };
-    // Counted steps at t = n·h (no accumulated t, and a bound no edit of it can lift).
+    // Counted steps at t = n·h: no accumulated rounding, and the loop ends whatever t is.
     let n_steps = steps.ceil() as usize;
     for n in 0..n_steps {
         let Ok(next) = rk4_step(&mut deriv, n as f64 * h, &y, h);
