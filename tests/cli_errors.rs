@@ -242,6 +242,19 @@ fn vector_of_the_wrong_length_for_the_robot() {
     assert!(err.contains(&want), "{err}");
 }
 
+/// The article's disturbance is a 2-DOF term: on the 7-DOF Panda it is refused.
+#[test]
+fn the_articles_disturbance_on_another_arm() {
+    let d = scratch("paper-disturbance-panda");
+    let table = "[[plant.disturbance]]\nkind = \"paper\"\n\n[reference]";
+    let f = panda_variant(&d, "[reference]", table);
+    let err = fails(&f, &d.join("out"));
+    assert!(
+        err.contains("plant.disturbance[1]: the article's disturbance is 2-DOF"),
+        "{err}"
+    );
+}
+
 /// `case` on the shipped small sweep file (disturbance terms, per-term uncertainty).
 fn small_case(name: &str, from: &str, to: &str, expect: &str) {
     let d = scratch(name);

@@ -429,3 +429,46 @@ fn the_quintic_reference_by_hand() {
     assert!((mid[qd1] - 0.6).abs() < 1e-12 && (mid[qd1 + 1] - 0.2).abs() < 1e-12);
     assert!(max_e < 1e-9, "max |e| = {max_e}");
 }
+
+/// The article's disturbance as a scenario term: d = [18 cos πt, 10 sin πt] N·m.
+#[test]
+fn the_articles_disturbance_is_a_term() {
+    let table = "[[plant.disturbance]]\nkind = \"paper\"\n";
+    assert_lumped_disturbance("disturbance-paper", table, |t| {
+        let w = std::f64::consts::PI;
+        Vector2::new(18.0 * (w * t).cos(), 10.0 * (w * t).sin())
+    });
+}
+
+/// The metrics `slidemode run` reports for the Panda scenario (its URDF by absolute path,
+/// 1 s long) with `from` replaced by `to`.
+fn panda_metrics_with(name: &str, from: &str, to: &str) -> serde_json::Value {
+    let d = scratch(name);
+    let urdf = repo("robots/panda_arm7.urdf").display().to_string();
+    let text = std::fs::read_to_string(repo("scenarios/panda.toml"))
+        .expect("read")
+        .replace("../robots/panda_arm7.urdf", &urdf)
+        .replacen("t_final = 10.0", "t_final = 1.0", 1);
+    assert!(text.contains(from), "{from:?}");
+    let f = d.join("x.toml");
+    std::fs::write(&f, text.replacen(from, to, 1)).expect("write");
+    let out = d.join("out");
+    ok(bin().arg("run").arg(&f).arg("--out").arg(&out));
+    let json: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("results.json")).expect("read"))
+            .expect("json");
+    json["metrics"].clone()
+}
+
+/// `robot.gravity` replaces a URDF model's gravity: [0, 0, −9.81] m/s² is the default (the
+/// same run), Mars' [0, 0, −3.71] another.
+#[test]
+fn a_urdf_robots_gravity_can_be_set() {
+    let model = "model = \"urdf\"\n";
+    let with = |g: &str| format!("{model}gravity = {g}\n");
+    let default = panda_metrics_with("gravity-default", model, model);
+    let earth = panda_metrics_with("gravity-earth", model, &with("[0.0, 0.0, -9.81]"));
+    let mars = panda_metrics_with("gravity-mars", model, &with("[0.0, 0.0, -3.71]"));
+    assert_eq!(default, earth);
+    assert_ne!(default, mars);
+}
