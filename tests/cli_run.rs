@@ -210,11 +210,10 @@ fn the_urdf_scenarios_run_and_the_panda_matches_examples_panda() {
     assert!(out.join("q.svg").exists());
 }
 
-/// The metrics `slidemode run` reports for the small sweep scenario with `from`
-/// replaced by `to`.
-fn small_metrics_with(name: &str, from: &str, to: &str) -> serde_json::Value {
+/// The metrics `slidemode run` reports for the scenario `text` with `from` replaced by
+/// `to` (written to a scratch directory `name`).
+fn metrics_with(name: &str, text: &str, from: &str, to: &str) -> serde_json::Value {
     let d = scratch(name);
-    let text = std::fs::read_to_string(repo("scenarios/sweep_small.toml")).expect("read");
     assert!(text.contains(from), "{from:?}");
     let f = d.join("x.toml");
     std::fs::write(&f, text.replacen(from, to, 1)).expect("write");
@@ -224,6 +223,12 @@ fn small_metrics_with(name: &str, from: &str, to: &str) -> serde_json::Value {
         serde_json::from_slice(&std::fs::read(out.join("results.json")).expect("read"))
             .expect("json");
     json["metrics"].clone()
+}
+
+/// `metrics_with` on the small sweep scenario.
+fn small_metrics_with(name: &str, from: &str, to: &str) -> serde_json::Value {
+    let text = std::fs::read_to_string(repo("scenarios/sweep_small.toml")).expect("read");
+    metrics_with(name, &text, from, to)
 }
 
 /// Band-limited noise is a sum of 64 sinusoids unless the file says otherwise.
@@ -440,24 +445,14 @@ fn the_articles_disturbance_is_a_term() {
     });
 }
 
-/// The metrics `slidemode run` reports for the Panda scenario (its URDF by absolute path,
-/// 1 s long) with `from` replaced by `to`.
+/// `metrics_with` on the Panda scenario, its URDF by absolute path and 1 s long.
 fn panda_metrics_with(name: &str, from: &str, to: &str) -> serde_json::Value {
-    let d = scratch(name);
     let urdf = repo("robots/panda_arm7.urdf").display().to_string();
     let text = std::fs::read_to_string(repo("scenarios/panda.toml"))
         .expect("read")
         .replace("../robots/panda_arm7.urdf", &urdf)
         .replacen("t_final = 10.0", "t_final = 1.0", 1);
-    assert!(text.contains(from), "{from:?}");
-    let f = d.join("x.toml");
-    std::fs::write(&f, text.replacen(from, to, 1)).expect("write");
-    let out = d.join("out");
-    ok(bin().arg("run").arg(&f).arg("--out").arg(&out));
-    let json: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(out.join("results.json")).expect("read"))
-            .expect("json");
-    json["metrics"].clone()
+    metrics_with(name, &text, from, to)
 }
 
 /// `robot.gravity` replaces a URDF model's gravity: [0, 0, −9.81] m/s² is the default (the
