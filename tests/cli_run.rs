@@ -467,3 +467,11 @@ fn a_urdf_robots_gravity_can_be_set() {
     assert_eq!(default, earth);
     assert_ne!(default, mars);
 }
+
+/// A ramp that stops where it starts adds nothing: the same run as a ramp of slope 0.
+#[test]
+fn a_ramp_stopped_at_its_start_adds_nothing() {
+    let stopped = small_metrics_with("ramp-stopped", "stop = 4.0", "stop = 3.0");
+    let flat = small_metrics_with("ramp-flat", "slope = [1.0, 0.5]", "slope = [0.0, 0.0]");
+    assert_eq!(stopped, flat);
+}
