@@ -245,14 +245,11 @@ fn vector_of_the_wrong_length_for_the_robot() {
 /// A ramp may not stop before it starts (it starts at 3 s in the small sweep file).
 #[test]
 fn a_ramp_that_stops_before_it_starts() {
-    let d = scratch("ramp-backwards");
-    let text = std::fs::read_to_string(repo("scenarios/sweep_small.toml")).expect("read");
-    let f = d.join("x.toml");
-    std::fs::write(&f, text.replacen("stop = 4.0", "stop = 2.0", 1)).expect("write");
-    let err = fails(&f, &d.join("out"));
-    assert!(
-        err.contains("plant.disturbance[2].stop: must be finite and >= start"),
-        "{err}"
+    small_case(
+        "ramp-backwards",
+        "stop = 4.0",
+        "stop = 2.0",
+        "27:1: plant.disturbance[2].stop: must be finite and >= start",
     );
 }
 
