@@ -71,10 +71,11 @@ file_args() {
     for f in ${MUTANTS_FILES:-$(field "$1" 2)}; do printf -- '-f\n%s\n' "$f"; done
 }
 
-# --cargo-arg arguments naming the group's test targets (the command-line groups need their feature).
+# --cargo-arg arguments naming the group's test targets (the command-line groups need their
+# feature, and build with Cargo.toml's `mutants-cli` profile).
 target_args() {
     local t
-    case "$1" in cli | cli-* | paper) printf -- '--cargo-arg=--features=cli\n' ;; esac
+    case "$1" in cli | cli-* | paper) printf -- '--profile=mutants-cli\n--cargo-arg=--features=cli\n' ;; esac
     for t in ${2:-$(field "$1" 3)}; do
         case "$t" in
         lib) printf -- '--cargo-arg=--lib\n' ;;
