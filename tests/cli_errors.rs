@@ -253,6 +253,121 @@ fn a_ramp_that_stops_before_it_starts() {
     );
 }
 
+/// Band-limited noise needs a standard deviation ≥ 0 on every joint (zero is allowed:
+/// `cli_run`'s `noise_of_zero_std_adds_nothing`).
+#[test]
+fn noise_with_a_negative_std() {
+    small_case(
+        "noise-negative-std",
+        "std = [1.0, 0.5]",
+        "std = [1.0, -0.5]",
+        "31:1: plant.disturbance[3].std: must be >= 0",
+    );
+}
+
+/// Band-limited noise needs a cutoff frequency > 0 and between 1 and 4096 components
+/// (`cli_run`'s `noise_of_4096_components_runs` runs the largest).
+#[test]
+fn noise_with_a_bad_cutoff_or_component_count() {
+    let want = "32:1: plant.disturbance[3].cutoff: must be finite and > 0";
+    small_case("noise-cutoff-zero", "cutoff = 30.0", "cutoff = 0.0", want);
+    small_case(
+        "noise-cutoff-negative",
+        "cutoff = 30.0",
+        "cutoff = -1.0",
+        want,
+    );
+    let want = "34:1: plant.disturbance[3].components: must lie in 1..=4096";
+    for (name, n) in [("noise-components-0", 0), ("noise-components-4097", 4097)] {
+        small_case(
+            name,
+            "seed = 7",
+            &format!("seed = 7\ncomponents = {n}"),
+            want,
+        );
+    }
+}
+
+/// Quintic via-points need at least two points, one per time, at strictly increasing
+/// times (two points suffice: `cli_run`'s `a_quintic_of_two_points`).
+#[test]
+fn quintic_via_points_that_do_not_fit() {
+    let times = "times = [0.0, 1.5, 3.5, 5.0]";
+    let points = "points = [[1.0, 1.5], [1.4, 1.0], [0.8, 1.3], [1.0, 1.2]]";
+    let need = "38:1: reference.points: need at least two via-points, one per time";
+    small_case(
+        "quintic-one-point",
+        &format!("{times}\n{points}"),
+        "times = [0.0]\npoints = [[1.0, 1.5]]",
+        need,
+    );
+    small_case(
+        "quintic-more-points",
+        times,
+        "times = [0.0, 1.5, 5.0]",
+        need,
+    );
+    small_case(
+        "quintic-more-times",
+        times,
+        "times = [0.0, 1.5, 3.5, 4.0, 5.0]",
+        need,
+    );
+    let order = "times must be finite and strictly increasing";
+    small_case(
+        "quintic-repeated-time",
+        times,
+        "times = [0.0, 1.5, 1.5, 5.0]",
+        &format!("37:20: reference.times[2]: {order}"),
+    );
+    small_case(
+        "quintic-decreasing-time",
+        times,
+        "times = [0.0, 1.5, 3.5, 3.0]",
+        &format!("37:25: reference.times[3]: {order}"),
+    );
+}
+
+/// `output.plots` names figures from the list; `output.csv_interval` is a whole multiple
+/// (≥ 1) of the recording interval (1 ms in the small sweep file).
+#[test]
+fn bad_output_tables() {
+    small_case(
+        "unknown-plot",
+        "csv_interval = 1e-2",
+        "csv_interval = 1e-2\nplots = [\"q\", \"torque\"]",
+        "65:15: output.plots[1]: unknown figure \"torque\" (one of q, e, u, s, F_hat, K)",
+    );
+    let want = "64:1: output.csv_interval: must be a positive multiple of the recording interval";
+    for (name, v) in [
+        ("csv-half", "5e-4"),
+        ("csv-fraction", "1.5e-3"),
+        ("csv-zero", "0.0"),
+    ] {
+        small_case(
+            name,
+            "csv_interval = 1e-2",
+            &format!("csv_interval = {v}"),
+            want,
+        );
+    }
+}
+
+/// The article's reference q_d (Eq. 31) is a 2-DOF curve: on the 7-DOF Panda it is refused.
+#[test]
+fn the_articles_reference_on_another_arm() {
+    let d = scratch("paper-reference-panda");
+    let start = "[reference]\nkind = \"sinusoid\"\n";
+    let text = std::fs::read_to_string(repo("scenarios/panda.toml")).expect("read");
+    let table = &text[text.find(start).unwrap()..text.find("[controller]").unwrap()];
+    let f = panda_variant(&d, table, "[reference]\nkind = \"paper\"\n\n");
+    let err = fails(&f, &d.join("out"));
+    assert!(
+        err.contains("reference.kind: the article's reference is 2-DOF"),
+        "{err}"
+    );
+}
+
 /// The article's disturbance is a 2-DOF term: on the 7-DOF Panda it is refused.
 #[test]
 fn the_articles_disturbance_on_another_arm() {

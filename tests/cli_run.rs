@@ -241,6 +241,27 @@ fn noise_has_64_components_by_default() {
     assert_ne!(default, one);
 }
 
+/// A noise term of zero standard deviation is a zero torque: the run is the one without
+/// that table, to the bit.
+#[test]
+fn noise_of_zero_std_adds_nothing() {
+    let table =
+        "[[plant.disturbance]]\nkind = \"noise\"\nstd = [1.0, 0.5]\ncutoff = 30.0\nseed = 7\n";
+    let zero = small_metrics_with("noise-zero-std", "std = [1.0, 0.5]", "std = [0.0, 0.0]");
+    let none = small_metrics_with("noise-none", table, "");
+    let half = small_metrics_with("noise-half", "std = [1.0, 0.5]", "std = [0.0, 0.5]");
+    assert_eq!(zero, none);
+    assert_ne!(half, none);
+}
+
+/// The largest component count a file may give runs, and differs from the default's.
+#[test]
+fn noise_of_4096_components_runs() {
+    let many = small_metrics_with("noise-4096", "seed = 7", "seed = 7\ncomponents = 4096");
+    let default = small_metrics_with("noise-4096-default", "seed = 7", "seed = 7");
+    assert_ne!(many, default);
+}
+
 /// Runs the small sweep scenario with its `[plant]` table replaced by an exact model
 /// starting at q0 = [1, 1.5] with the disturbance tables `disturbances`, and checks
 /// every CSV row's lumped disturbance against F = M(q)⁻¹ d(t) (Eq. 6).
@@ -433,6 +454,26 @@ fn the_quintic_reference_by_hand() {
     let mid = rows.iter().find(|r| r[0] == 1.25).expect("a row at 1.25 s");
     assert!((mid[qd1] - 0.6).abs() < 1e-12 && (mid[qd1 + 1] - 0.2).abs() < 1e-12);
     assert!(max_e < 1e-9, "max |e| = {max_e}");
+}
+
+/// Two via-points are a quintic: one segment from the first to the second, its
+/// midpoint halfway.
+#[test]
+fn a_quintic_of_two_points() {
+    let plant = "[plant]\nuncertainty = 0.0\nq0 = [0.2, -0.1]";
+    let reference =
+        "[reference]\nkind = \"quintic\"\ntimes = [1.0, 4.0]\npoints = [[0.2, -0.1], [1.0, 0.5]]";
+    let (rows, header) = run_small_with("quintic-two", plant, reference);
+    let qd1 = header.iter().position(|h| h == "q_d1").unwrap();
+    let at = |t: f64| {
+        rows.iter()
+            .find(|r| (r[0] - t).abs() < 1e-9)
+            .expect("a row")
+    };
+    assert_eq!((at(0.5)[qd1], at(0.5)[qd1 + 1]), (0.2, -0.1));
+    let mid = at(2.5);
+    assert!((mid[qd1] - 0.6).abs() < 1e-12 && (mid[qd1 + 1] - 0.2).abs() < 1e-12);
+    assert_eq!((at(4.5)[qd1], at(4.5)[qd1 + 1]), (1.0, 0.5));
 }
 
 /// The article's disturbance as a scenario term: d = [18 cos πt, 10 sin πt] N·m.
