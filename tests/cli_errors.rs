@@ -353,6 +353,25 @@ fn bad_output_tables() {
     }
 }
 
+/// An error at a key the file leaves to its default is placed at the table that would
+/// hold it: here the default CSV interval (1 ms) is no multiple of a 3 ms recording.
+#[test]
+fn an_error_at_a_defaulted_key_points_at_its_table() {
+    let d = scratch("csv-default");
+    let text = std::fs::read_to_string(repo("scenarios/sweep_small.toml")).expect("read");
+    let text = text
+        .replacen("t_final = 5.0", "t_final = 5.0\nrecord_interval = 3e-3", 1)
+        .replacen("csv_interval = 1e-2\n", "", 1);
+    let f = d.join("x.toml");
+    std::fs::write(&f, text).expect("write");
+    let err = fails(&f, &d.join("out"));
+    let want = format!(
+        "{}:64:2: output.csv_interval: must be a positive multiple of the recording interval",
+        f.display()
+    );
+    assert!(err.contains(&want), "expected {want:?} in:\n{err}");
+}
+
 /// The article's reference q_d (Eq. 31) is a 2-DOF curve: on the 7-DOF Panda it is refused.
 #[test]
 fn the_articles_reference_on_another_arm() {

@@ -219,12 +219,15 @@ fn toml_offset(text: &str, path: &KeyPath) -> Option<usize> {
     for seg in &path.0 {
         let next = match (seg, table, array) {
             (Seg::Key(k), Some(t), _) => {
-                let (key, value) = t.iter().find(|(key, _)| key.get_ref().as_ref() == k)?;
+                let Some((key, value)) = t.iter().find(|(key, _)| key.get_ref().as_ref() == k)
+                else {
+                    break;
+                };
                 best = Some(key.span().start);
                 value
             }
             (Seg::Index(i), _, Some(a)) => {
-                let v = a.get(*i)?;
+                let Some(v) = a.get(*i) else { break };
                 best = Some(v.span().start);
                 v
             }
@@ -267,7 +270,7 @@ fn json_offset(text: &str, path: &KeyPath) -> Option<usize> {
                         p = skip_ws(b, p + 1);
                     }
                 }
-                let (k_at, v_at) = found?;
+                let Some((k_at, v_at)) = found else { break };
                 best = Some(k_at);
                 pos = v_at;
             }
