@@ -58,7 +58,7 @@ scenario|src/metrics/*.rs src/scenario/*.rs|lib scenario paper_example boundarie
 cli-dynamics|src/bin/slidemode/dynamics_cmd.rs src/bin/slidemode/states.rs|bin dynamics_tool cli_outputs fuzz_regressions
 cli-merge|src/bin/slidemode/merge.rs src/bin/slidemode/plot.rs|merge_boxes cli_sweep cli_outputs
 paper|src/bin/slidemode/../../../examples/paper/*.rs|paper_example cli_run cli_outputs
-cli|src/bin/slidemode/main.rs src/bin/slidemode/rng.rs src/bin/slidemode/run_cmd.rs src/bin/slidemode/scenario.rs src/bin/slidemode/source.rs src/bin/slidemode/sweep.rs|cli_run cli_sweep cli_errors cli_source cli_models cli_outputs cli_rng fuzz_regressions
+cli|src/bin/slidemode/main.rs src/bin/slidemode/rng.rs src/bin/slidemode/run_cmd.rs src/bin/slidemode/scenario.rs src/bin/slidemode/source.rs src/bin/slidemode/sweep.rs|cli_run cli_sweep cli_sweep_plan cli_errors cli_source cli_models cli_outputs cli_rng fuzz_regressions
 EOF
 }
 
