@@ -158,8 +158,8 @@ fn a_normal_of_zero_std_is_its_mean() {
 }
 
 /// `[sweep]`'s checks, each naming its key: a file without the table, a path that is no
-/// key path or no key of the scenario, and each distribution's bounds (equal bounds and a
-/// zero log-uniform low are refused).
+/// key path or no key of the scenario, and each distribution's bounds (equal bounds, a
+/// uniform span past f64::MAX and a zero log-uniform low are refused).
 #[test]
 fn bad_sweep_tables_are_refused_with_their_key() {
     let param = |body: &str| format!("[sweep]\nseed = 1\n\n[[sweep.param]]\n{body}\n");
@@ -175,11 +175,15 @@ fn bad_sweep_tables_are_refused_with_their_key() {
         ),
         (
             "path = \"plant.uncertainty.mass\"\ndist = \"uniform\"\nlow = 0.2\nhigh = 0.2",
-            "sweep.param[0].high: need finite low < high".to_string(),
+            "sweep.param[0].high: need finite low < high (and high − low finite)".to_string(),
         ),
         (
             "path = \"plant.uncertainty.mass\"\ndist = \"uniform\"\nlow = 0.3\nhigh = 0.2",
-            "sweep.param[0].high: need finite low < high".to_string(),
+            "sweep.param[0].high: need finite low < high (and high − low finite)".to_string(),
+        ),
+        (
+            "path = \"plant.uncertainty.mass\"\ndist = \"uniform\"\nlow = -1.5e308\nhigh = 1.5e308",
+            "sweep.param[0].high: need finite low < high (and high − low finite)".to_string(),
         ),
         (
             "path = \"plant.uncertainty.mass\"\ndist = \"log_uniform\"\nlow = 0.0\nhigh = 0.2",
@@ -306,10 +310,11 @@ fn shard_env_refusals() {
         ("SLURM_ARRAY_TASK_COUNT", "3"),
     ]);
     ok(&mut c);
-    let got: Vec<_> = lines(&d.join("slurm/samples-2-of-3.jsonl"))
+    let mut got: Vec<_> = lines(&d.join("slurm/samples-2-of-3.jsonl"))
         .iter()
         .map(|l| l["index"].as_u64().unwrap())
         .collect();
+    got.sort();
     assert_eq!(got, [2, 5]);
 }
 
@@ -405,4 +410,37 @@ fn resume_runs_only_the_missing_samples() {
         "{err}"
     );
     assert_eq!(std::fs::read_to_string(&file).expect("read"), text);
+}
+
+/// A draw that is not finite — a normal of std 1e308 past |N| ≈ 1.8 — makes that sample
+/// invalid, its line naming the key and the value; the finite draws are set as drawn.
+#[test]
+fn a_draw_that_is_not_finite_is_an_invalid_sample_named_by_its_key() {
+    let d = scratch("plan-infinite");
+    let path = "reference.points[3][0]";
+    let table = format!(
+        "[sweep]\nseed = 5\n\n[[sweep.param]]\npath = \"{path}\"\ndist = \"normal\"\n\
+         mean = 0.0\nstd = 1e308\n"
+    );
+    let f = scenario(&d, &table);
+    sweep_cmd(&f, 40, &d.join("out")).output().expect("spawn");
+    let mut got = lines(&d.join("out/samples-0-of-1.jsonl"));
+    got.sort_by_key(|l| l["index"].as_u64().expect("index"));
+    assert_eq!(got.len(), 40);
+    let mut infinite = 0;
+    for (i, line) in got.iter().enumerate() {
+        let x = 1e308 * SplitMix::for_sample(5, i as u64).next_normal();
+        if x.is_finite() {
+            assert_eq!(line["params"][path], x, "{line}");
+        } else {
+            infinite += 1;
+            let error = format!("{path}: the sampled value {x} is not finite");
+            assert_eq!(
+                (line["status"].as_str(), line["error"].as_str()),
+                (Some("invalid"), Some(error.as_str())),
+                "{line}"
+            );
+        }
+    }
+    assert!((1..40).contains(&infinite), "{infinite} of 40 infinite");
 }

@@ -200,10 +200,9 @@ pub fn plan(source: Source) -> Result<Plan, TreeError> {
         }
         let bad = |key: &str, m: &str| Err(TreeError::at(at(key), m.to_string()));
         match p {
-            ParamSpec::Uniform { low, high, .. }
-                if !(low.is_finite() && high.is_finite() && low < high) =>
-            {
-                return bad("high", "need finite low < high");
+            // A span past f64::MAX would draw low + ∞·u = ∞ for every sample.
+            ParamSpec::Uniform { low, high, .. } if !(low < high && (high - low).is_finite()) => {
+                return bad("high", "need finite low < high (and high − low finite)");
             }
             ParamSpec::LogUniform { low, high, .. }
                 if !(*low > 0.0 && high.is_finite() && low < high) =>
@@ -250,11 +249,23 @@ impl Plan {
         let mut tree = self.source.tree.clone();
         let mut set_values = Map::new();
         for (text, path, p) in &self.params {
+            // The value tree holds no ±∞ or NaN (serde_json would store null): such a draw
+            // (a normal of huge std) makes the sample invalid, named by its key.
+            let drawn = |x: f64| {
+                if x.is_finite() {
+                    Ok(json!(x))
+                } else {
+                    Err(TreeError::at(
+                        path.clone(),
+                        format!("the sampled value {x} is not finite"),
+                    ))
+                }
+            };
             let v = match p {
-                ParamSpec::Uniform { low, high, .. } => json!(low + (high - low) * rng.next_f64()),
-                ParamSpec::Normal { mean, std, .. } => json!(mean + std * rng.next_normal()),
+                ParamSpec::Uniform { low, high, .. } => drawn(low + (high - low) * rng.next_f64())?,
+                ParamSpec::Normal { mean, std, .. } => drawn(mean + std * rng.next_normal())?,
                 ParamSpec::LogUniform { low, high, .. } => {
-                    json!((low.ln() + (high.ln() - low.ln()) * rng.next_f64()).exp())
+                    drawn((low.ln() + (high.ln() - low.ln()) * rng.next_f64()).exp())?
                 }
                 ParamSpec::Choice { values, .. } => {
                     values[(rng.next_u64() % values.len() as u64) as usize].clone()
