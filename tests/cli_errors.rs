@@ -357,7 +357,7 @@ fn bad_output_tables() {
 /// hold it: here the default CSV interval (1 ms) is no multiple of a 3 ms recording.
 #[test]
 fn an_error_at_a_defaulted_key_points_at_its_table() {
-    let d = scratch("csv-default");
+    let d = scratch("csv-default-refused");
     let text = std::fs::read_to_string(repo("scenarios/sweep_small.toml")).expect("read");
     let text = text
         .replacen("t_final = 5.0", "t_final = 5.0\nrecord_interval = 3e-3", 1)

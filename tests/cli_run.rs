@@ -368,19 +368,40 @@ components = 3
     });
 }
 
-/// Without `output.csv_interval` the CSV keeps a row per millisecond.
-#[test]
-fn the_csv_interval_defaults_to_a_millisecond() {
-    let d = scratch("csv-default");
+/// The number of CSV rows (header included) of the small sweep scenario with `from`
+/// replaced by `to`.
+fn csv_lines_with(name: &str, from: &str, to: &str) -> usize {
+    let d = scratch(name);
     let text = std::fs::read_to_string(repo("scenarios/sweep_small.toml")).expect("read");
-    assert!(text.contains("csv_interval = 1e-2\n"));
+    assert!(text.contains(from), "{from:?}");
     let f = d.join("x.toml");
-    std::fs::write(&f, text.replacen("csv_interval = 1e-2\n", "", 1)).expect("write");
+    std::fs::write(&f, text.replacen(from, to, 1)).expect("write");
     let out = d.join("out");
     ok(bin().arg("run").arg(&f).arg("--out").arg(&out));
     let csv = std::fs::read_to_string(out.join("timeseries.csv")).expect("csv");
+    csv.lines().count()
+}
+
+/// Without `output.csv_interval` the CSV keeps a row per millisecond.
+#[test]
+fn the_csv_interval_defaults_to_a_millisecond() {
     // 5 s at 1 ms: 5001 rows and the header.
-    assert_eq!(csv.lines().count(), 5002);
+    assert_eq!(
+        csv_lines_with("csv-default", "csv_interval = 1e-2\n", ""),
+        5002
+    );
+}
+
+/// A CSV interval within 1e-6 (relative) of a multiple of the recording interval is that
+/// multiple: 10.000005 ms keeps every 10th row, as 10 ms does.
+#[test]
+fn a_csv_interval_near_a_multiple_is_that_multiple() {
+    let near = csv_lines_with(
+        "csv-near",
+        "csv_interval = 1e-2",
+        "csv_interval = 1.0000005e-2",
+    );
+    assert_eq!(near, 502);
 }
 
 /// The small sweep scenario with its `[plant]` and `[reference]` tables replaced, run; its
