@@ -387,6 +387,19 @@ fn the_articles_reference_on_another_arm() {
     );
 }
 
+/// A parameter error names the key whose value holds the offending number, in an array
+/// too: the observer gain's −3, not the observer's table (its `initial_estimate` holds
+/// other numbers).
+#[test]
+fn a_bad_element_of_an_array_parameter_names_its_key() {
+    small_case(
+        "observer-gain-element",
+        "gain = [40.0, 40.0]",
+        "gain = [40.0, -3.0]",
+        "42:30: controller.observer.Disturbance.gain: invalid parameter `K (observer gain)` = -3: must be finite and > 0",
+    );
+}
+
 /// The article's disturbance is a 2-DOF term: on the 7-DOF Panda it is refused.
 #[test]
 fn the_articles_disturbance_on_another_arm() {
