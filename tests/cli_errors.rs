@@ -441,6 +441,26 @@ fn wrong_type_inside_an_internally_tagged_table() {
         "time = \"t\"",
         "20:1: plant.disturbance[1].time: invalid type: string \"t\", expected f64",
     );
+    // Every kind of offending value serde names: an integer, a float, a boolean — each the
+    // one such value of its table.
+    small_case(
+        "wrong-value-tagged-integer",
+        "seed = 7",
+        "seed = -7",
+        "33:1: plant.disturbance[3].seed: invalid value: integer `-7`, expected u64",
+    );
+    small_case(
+        "wrong-type-tagged-float",
+        "seed = 7",
+        "seed = 7\ncomponents = 1.5",
+        "34:1: plant.disturbance[3].components: invalid type: floating point `1.5`, expected usize",
+    );
+    small_case(
+        "wrong-type-tagged-boolean",
+        "time = 2.0",
+        "time = true",
+        "20:1: plant.disturbance[1].time: invalid type: boolean `true`, expected f64",
+    );
 }
 
 /// The model error's three forms each locate their own mistakes.
