@@ -444,3 +444,31 @@ fn a_draw_that_is_not_finite_is_an_invalid_sample_named_by_its_key() {
     }
     assert!((1..40).contains(&infinite), "{infinite} of 40 infinite");
 }
+
+/// A sample resolves the scenario's URDF path against the file's directory (not the
+/// working directory), and `--only` names a file without `name` after its stem.
+#[test]
+fn samples_resolve_paths_and_names_from_the_file() {
+    let d = scratch("plan-panda");
+    let text = std::fs::read_to_string(repo("scenarios/panda.toml")).expect("read");
+    assert!(text.contains("file = \"../robots/panda_arm7.urdf\""));
+    let text = text
+        .replacen("../robots/panda_arm7.urdf", "arm.urdf", 1)
+        .replacen("name = \"Panda, article controller\"\n", "", 1)
+        .replacen("t_final = 10.0", "t_final = 0.02", 1);
+    let urdf = std::fs::read(repo("robots/panda_arm7.urdf")).expect("urdf");
+    std::fs::write(d.join("arm.urdf"), urdf).expect("write");
+    let f = d.join("pandas.toml");
+    let sweep = "\n[sweep]\nseed = 1\n\n[[sweep.param]]\npath = \"plant.uncertainty\"\n\
+                 dist = \"uniform\"\nlow = -0.3\nhigh = -0.1\n";
+    std::fs::write(&f, format!("{text}{sweep}")).expect("write");
+    ok(&mut sweep_cmd(&f, 2, &d.join("out")));
+    for line in lines(&d.join("out/samples-0-of-1.jsonl")) {
+        assert_eq!(line["status"], "ok", "{line}");
+    }
+    let one = d.join("one");
+    ok(sweep_cmd(&f, 2, &one).args(["--only", "1"]));
+    let r: Value = serde_json::from_slice(&std::fs::read(one.join("results.json")).expect("read"))
+        .expect("json");
+    assert_eq!(r["name"], "pandas", "{r}");
+}
