@@ -472,3 +472,23 @@ fn samples_resolve_paths_and_names_from_the_file() {
         .expect("json");
     assert_eq!(r["name"], "pandas", "{r}");
 }
+
+/// The summary line's times are seconds: on one thread the summed simulation time lies
+/// within the wall time.
+#[test]
+fn the_summed_times_are_seconds_within_the_wall_time() {
+    let d = scratch("plan-times");
+    let f = scenario(&d, SWEEP);
+    let o = ok(sweep_cmd(&f, 6, &d.join("out")).args(["--jobs", "1"]));
+    let err = String::from_utf8_lossy(&o.stderr);
+    let line = err
+        .lines()
+        .find(|l| l.contains("; wall "))
+        .expect("a summary line");
+    let after = |key: &str| -> f64 {
+        let rest = &line[line.find(key).expect(key) + key.len()..];
+        rest.split(' ').next().unwrap().parse().expect(key)
+    };
+    let (wall, sim) = (after("; wall "), after("simulation "));
+    assert!(sim > 0.0 && sim <= wall + 1e-3, "{line}");
+}
